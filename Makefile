@@ -1,0 +1,103 @@
+# brakecalc: see README.md. `make`, `make check`, `make check-asan`, `make install`.
+PREFIX   ?= /usr/local
+BINDIR   ?= $(PREFIX)/bin
+MANDIR   ?= $(PREFIX)/share/man
+CC       ?= cc
+PKG_CONFIG ?= pkg-config
+CFLAGS   ?= -O2 -g
+VERSION  := 0.1.0
+
+BC_WARN := -std=c11 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes \
+  -Wmissing-prototypes -Wold-style-definition -Wwrite-strings -Wvla -Wformat=2 \
+  -Wundef -Wdouble-promotion -Wfloat-equal -fno-common
+BC_CFLAGS := $(BC_WARN) -ffp-contract=off -D_POSIX_C_SOURCE=200809L \
+  -DBC_VERSION='"$(VERSION)"' -Isrc/core -Isrc/io -Isrc/cli \
+  $(shell $(PKG_CONFIG) --cflags yaml-0.1 nlopt 2>/dev/null)
+ifeq ($(CI),true)
+BC_CFLAGS += -Werror
+endif
+BC_LIBS  := $(shell $(PKG_CONFIG) --libs yaml-0.1 nlopt 2>/dev/null) -lm
+CHECK_CFLAGS := $(shell $(PKG_CONFIG) --cflags check 2>/dev/null)
+CHECK_LIBS   := $(shell $(PKG_CONFIG) --libs check 2>/dev/null)
+
+CORE_SRC := $(wildcard src/core/*.c)
+IO_SRC   := $(wildcard src/io/*.c)
+CLI_SRC  := $(filter-out src/cli/main.c,$(wildcard src/cli/*.c))
+LIB_SRC  := $(CORE_SRC) $(IO_SRC) $(CLI_SRC)
+
+# Build directory per flavour so that plain and sanitizer objects never mix.
+B        ?= build
+LIB_OBJ  := $(LIB_SRC:%.c=$(B)/%.o)
+UNIT_SRC := $(wildcard tests/unit/check_*.c)
+UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
+BIN      ?= brakecalc
+
+.PHONY: all check check-unit check-cli check-asan check-valgrind lint-core lint-man \
+        install deps bench clean
+
+all: $(BIN)
+
+$(B)/%.o: %.c $(wildcard src/*/*.h)
+	@mkdir -p $(dir $@)
+	$(CC) $(BC_CFLAGS) $(CFLAGS) -c $< -o $@
+
+$(B)/libbrakecalc.a: $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BIN): $(B)/src/cli/main.o $(B)/libbrakecalc.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(BC_LIBS)
+
+$(B)/tests/%: tests/unit/%.c tests/unit/bc_test.h $(B)/libbrakecalc.a
+	@mkdir -p $(dir $@)
+	$(CC) $(BC_CFLAGS) $(CHECK_CFLAGS) $(CFLAGS) -Itests/unit $< -o $@ \
+	  $(B)/libbrakecalc.a $(BC_LIBS) $(CHECK_LIBS)
+
+check: lint-core lint-man check-unit check-cli
+
+check-unit: $(UNIT_BIN)
+	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) ./$$t; done
+
+check-cli: $(BIN)
+	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" sh tests/cli/run.sh
+
+# Same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
+check-asan:
+	$(MAKE) B=build-asan BIN=build-asan/brakecalc \
+	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  LDFLAGS="-fsanitize=address,undefined" check-unit check-cli
+
+# Same suite under valgrind (Check must not fork there).
+check-valgrind: $(BIN) $(UNIT_BIN)
+	CK_FORK=no $(MAKE) TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" \
+	  check-unit check-cli
+
+# The physics core does no I/O, never exits and keeps no globals.
+lint-core:
+	@if grep -nE '#include <stdio.h>|[^_a-z]exit *\(|printf|fopen|getenv|malloc|calloc|realloc' src/core/*.c src/core/*.h; then \
+	  echo "lint-core: the core must not do I/O, exit or allocate"; exit 1; fi
+	@if grep -nE '^(static )?(const )?[a-z_]+ [a-z_]+ *(\[[^]]*\])? *=' src/core/*.c | grep -v 'static const' ; then \
+	  echo "lint-core: no mutable file-scope variables in the core"; exit 1; fi
+	@echo "lint-core: ok"
+
+lint-man:
+	@if command -v mandoc >/dev/null 2>&1; then \
+	  mandoc -Tlint -Wwarning man/brakecalc.1 man/brakecalc-vehicle.5 && echo "lint-man: ok"; \
+	elif command -v groff >/dev/null 2>&1; then \
+	  groff -ww -z -man man/brakecalc.1 man/brakecalc-vehicle.5 && echo "lint-man: ok (groff)"; \
+	else echo "lint-man: skipped (neither mandoc nor groff)"; fi
+
+bench: $(BIN)
+	@sh scripts/bench.sh ./$(BIN)
+
+install: $(BIN)
+	install -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man5
+	install -m 755 $(BIN) $(DESTDIR)$(BINDIR)/brakecalc
+	install -m 644 man/brakecalc.1 $(DESTDIR)$(MANDIR)/man1/brakecalc.1
+	install -m 644 man/brakecalc-vehicle.5 $(DESTDIR)$(MANDIR)/man5/brakecalc-vehicle.5
+
+deps:
+	@sh scripts/deps.sh
+
+clean:
+	rm -rf build build-asan brakecalc

@@ -1,0 +1,67 @@
+/* Command line: a table-driven dispatcher and one cmd_<name>.c per subcommand. */
+#ifndef BC_CLI_H
+#define BC_CLI_H
+
+#include <stdio.h>
+
+#include "bc_core.h"
+#include "diag.h"
+#include "output.h"
+#include "units.h"
+#include "vehicle_load.h"
+
+#define BC_MAX_SETS 256
+
+/* Exit statuses (SPEC 5). */
+enum { BC_EXIT_OK = 0, BC_EXIT_FAIL = 1, BC_EXIT_USAGE = 2 };
+
+struct bc_cli {
+	FILE *out, *err;
+	enum bc_format fmt;
+	enum bc_units units;
+	const char *load_name;
+	const char *sets[BC_MAX_SETS];
+	size_t nsets;
+	const char *vehicle_path;
+	struct bc_vehicle_doc vdoc;
+	bool have_vehicle;
+	size_t load_idx;
+	const struct bc_load *load;
+	struct bc_doc doc;
+	struct bc_err e;
+	unsigned seen_global;
+};
+
+/* A subcommand option: long name, whether it takes a value, and an id. */
+struct bc_optdef {
+	const char *name;
+	int has_arg;
+	int id;
+};
+
+typedef int (*bc_opt_fn)(struct bc_cli *c, void *state, int id, const char *arg);
+
+/* Parse argv (global and command options, one VEHICLE operand), then load the
+ * vehicle and select the load. Returns 0, or -1 with c->e set. */
+int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
+		 bc_opt_fn on_opt, void *state);
+/* Option value as a quantity of a dimension; -1 with c->e naming the option. */
+int bc_cli_qty(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
+	       double *out);
+int bc_cli_num(struct bc_cli *c, const char *opt, const char *arg, double lo, double hi, double *out);
+/* Record that option id was given; -1 (with c->e) when it was given before. */
+int bc_cli_once(struct bc_cli *c, unsigned *seen, int id, const char *opt);
+/* Error naming a subcommand and the vehicle key it needs. */
+int bc_cli_needs(struct bc_cli *c, const char *cmd, const char *key);
+/* Steps of a sweep: i*step for i = from..n with the last <= max (1e-9 slack). */
+long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
+
+int bc_main(int argc, char **argv, FILE *out, FILE *err);
+
+/* Subcommands. */
+int cmd_show(struct bc_cli *c, int argc, char **argv);
+int cmd_stop(struct bc_cli *c, int argc, char **argv);
+int cmd_ideal(struct bc_cli *c, int argc, char **argv);
+int cmd_efficiency(struct bc_cli *c, int argc, char **argv);
+
+#endif

@@ -1,0 +1,224 @@
+#include <getopt.h>
+#include <string.h>
+
+#include "cli.h"
+
+enum { G_FORMAT = 1000, G_UNITS, G_LOAD, G_SET, G_HELP, G_VERSION };
+
+static const struct bc_optdef global_opts[] = {
+	{ "format", 1, G_FORMAT }, { "units", 1, G_UNITS }, { "load", 1, G_LOAD },
+	{ "set", 1, G_SET },       { "help", 0, G_HELP },   { "version", 0, G_VERSION },
+};
+
+#define NGLOBAL (sizeof global_opts / sizeof global_opts[0])
+#define MAX_OPTS 64
+
+static const char *opt_name(const struct option *lo, int val)
+{
+	for (; lo->name; lo++)
+		if (lo->val == val)
+			return lo->name;
+	return "?";
+}
+
+static int global_opt(struct bc_cli *c, int id, const char *arg)
+{
+	struct bc_pos op = { NULL, 0, 0 };
+
+	switch (id) {
+	case G_FORMAT:
+		op.origin = "--format";
+		if (bc_cli_once(c, &c->seen_global, 0, "--format"))
+			return -1;
+		if (strcmp(arg, "table") == 0)
+			c->fmt = BC_FMT_TABLE;
+		else if (strcmp(arg, "csv") == 0)
+			c->fmt = BC_FMT_CSV;
+		else if (strcmp(arg, "json") == 0)
+			c->fmt = BC_FMT_JSON;
+		else {
+			bc_err_at(&c->e, &op, "expected table, csv or json, got '%.40s'", arg);
+			return -1;
+		}
+		return 0;
+	case G_UNITS:
+		op.origin = "--units";
+		if (bc_cli_once(c, &c->seen_global, 1, "--units"))
+			return -1;
+		if (strcmp(arg, "si") == 0)
+			c->units = BC_UNITS_SI;
+		else if (strcmp(arg, "us") == 0)
+			c->units = BC_UNITS_US;
+		else {
+			bc_err_at(&c->e, &op, "expected si or us, got '%.40s'", arg);
+			return -1;
+		}
+		return 0;
+	case G_LOAD:
+		if (bc_cli_once(c, &c->seen_global, 2, "--load"))
+			return -1;
+		c->load_name = arg;
+		return 0;
+	case G_SET:
+		if (c->nsets >= BC_MAX_SETS) {
+			bc_err_set(&c->e, "--set: at most %d overrides", BC_MAX_SETS);
+			return -1;
+		}
+		c->sets[c->nsets++] = arg;
+		return 0;
+	default:
+		return 0;
+	}
+}
+
+int bc_cli_once(struct bc_cli *c, unsigned *seen, int id, const char *opt)
+{
+	unsigned bit = 1u << (id & 31);
+
+	if (*seen & bit) {
+		bc_err_set(&c->e, "%s: given twice", opt);
+		return -1;
+	}
+	*seen |= bit;
+	return 0;
+}
+
+static int select_load(struct bc_cli *c)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+	long idx = 0;
+
+	if (c->load_name) {
+		const char *names[BC_MAX_LOADS];
+		const char *hint;
+		size_t i;
+
+		idx = bc_vehicle_find_load(v, c->load_name);
+		if (idx < 0) {
+			for (i = 0; i < v->nloads; i++)
+				names[i] = v->loads[i].name;
+			hint = bc_did_you_mean(c->load_name, names, v->nloads);
+			if (hint)
+				bc_err_set(&c->e, "--load: no load condition '%.60s' in %s (did you mean '%s'?)",
+					   c->load_name, c->vehicle_path, hint);
+			else
+				bc_err_set(&c->e, "--load: no load condition '%.60s' in %s", c->load_name,
+					   c->vehicle_path);
+			return -1;
+		}
+	}
+	c->load_idx = (size_t)idx;
+	c->load = &v->loads[idx];
+	return 0;
+}
+
+int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
+		 bc_opt_fn on_opt, void *state)
+{
+	struct option lo[MAX_OPTS + 1];
+	size_t n = 0, i;
+	int ch;
+
+	for (i = 0; i < NGLOBAL; i++, n++) {
+		lo[n].name = global_opts[i].name;
+		lo[n].has_arg = global_opts[i].has_arg;
+		lo[n].flag = NULL;
+		lo[n].val = global_opts[i].id;
+	}
+	for (i = 0; i < ndefs && n < MAX_OPTS; i++, n++) {
+		lo[n].name = defs[i].name;
+		lo[n].has_arg = defs[i].has_arg;
+		lo[n].flag = NULL;
+		lo[n].val = defs[i].id;
+	}
+	memset(&lo[n], 0, sizeof lo[n]);
+	optind = 0; /* glibc: full reset, so bc_main can run more than once */
+	opterr = 0;
+	while ((ch = getopt_long(argc, argv, ":f:u:h", lo, NULL)) != -1) {
+		switch (ch) {
+		case 'f': ch = G_FORMAT; break;
+		case 'u': ch = G_UNITS; break;
+		case 'h': ch = G_HELP; break;
+		default: break;
+		}
+		if (ch == ':') {
+			if (optopt == 'f' || optopt == 'u')
+				bc_err_set(&c->e, "option '-%c' needs a value", optopt);
+			else
+				bc_err_set(&c->e, "option '--%s' needs a value", opt_name(lo, optopt));
+			return -1;
+		}
+		if (ch == '?') {
+			if (optopt && optopt < 256)
+				bc_err_set(&c->e, "unknown option '-%c' (see --help)", optopt);
+			else
+				bc_err_set(&c->e, "unknown option '%.60s' (see --help)", argv[optind - 1]);
+			return -1;
+		}
+		if (ch >= G_FORMAT && ch <= G_VERSION) {
+			if (global_opt(c, ch, optarg))
+				return -1;
+		} else if (on_opt(c, state, ch, optarg)) {
+			return -1;
+		}
+	}
+	if (optind >= argc) {
+		bc_err_set(&c->e, "missing VEHICLE.yaml (see --help)");
+		return -1;
+	}
+	if (optind + 1 < argc) {
+		bc_err_set(&c->e, "unexpected argument '%.60s' (one VEHICLE.yaml only)", argv[optind + 1]);
+		return -1;
+	}
+	c->vehicle_path = argv[optind];
+	if (bc_vehicle_load_file(c->vehicle_path, c->sets, c->nsets, &c->vdoc, &c->e))
+		return -1;
+	c->have_vehicle = true;
+	return select_load(c);
+}
+
+int bc_cli_qty(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
+	       double *out)
+{
+	char why[256];
+
+	if (bc_quantity_parse(arg, dim, flags, out, why, sizeof why)) {
+		bc_err_set(&c->e, "%s: %s", opt, why);
+		return -1;
+	}
+	return 0;
+}
+
+int bc_cli_num(struct bc_cli *c, const char *opt, const char *arg, double lo, double hi, double *out)
+{
+	if (bc_cli_qty(c, opt, arg, BC_DIM_NONE, 0, out))
+		return -1;
+	if (!(*out >= lo && *out <= hi)) {
+		bc_err_set(&c->e, "%s must lie in [%g, %g] (got '%.40s')", opt, lo, hi, arg);
+		return -1;
+	}
+	return 0;
+}
+
+int bc_cli_needs(struct bc_cli *c, const char *cmd, const char *key)
+{
+	bc_err_set(&c->e, "%s: %s needs '%s' in the vehicle file (or --set %s=...)", c->vehicle_path, cmd,
+		   key, key);
+	return BC_EXIT_USAGE;
+}
+
+long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what)
+{
+	double n;
+
+	if (!(step > 0) || !(max > 0)) {
+		bc_err_set(&c->e, "%s: step and maximum must be > 0", what);
+		return -1;
+	}
+	n = floor(max / step * (1 + 1e-9) + 1e-9);
+	if (!(n <= 100000)) {
+		bc_err_set(&c->e, "%s: more than 100000 rows; use a larger step", what);
+		return -1;
+	}
+	return (long)n;
+}

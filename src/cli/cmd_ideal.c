@@ -1,0 +1,135 @@
+/* brakecalc ideal: ideal distribution, lockup lines, critical deceleration (SPEC 4.1). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+enum { O_ZMAX = 1, O_ZSTEP, O_MU, O_ALL };
+
+#define MAX_MU 32
+
+static const struct bc_optdef ideal_opts[] = {
+	{ "z-max", 1, O_ZMAX }, { "z-step", 1, O_ZSTEP }, { "mu", 1, O_MU }, { "all-loads", 0, O_ALL },
+};
+
+struct ideal_args {
+	unsigned seen;
+	double z_max, z_step;
+	double mu[MAX_MU];
+	size_t nmu;
+};
+
+/* --mu 0.3,0.81 */
+static int parse_mu_list(struct bc_cli *c, const char *arg, struct ideal_args *a)
+{
+	char buf[512], *tok, *save = NULL;
+
+	if (strlen(arg) >= sizeof buf) {
+		bc_err_set(&c->e, "--mu: list too long");
+		return -1;
+	}
+	memcpy(buf, arg, strlen(arg) + 1);
+	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (a->nmu >= MAX_MU) {
+			bc_err_set(&c->e, "--mu: at most %d values", MAX_MU);
+			return -1;
+		}
+		if (bc_cli_num(c, "--mu", tok, 1e-6, 10, &a->mu[a->nmu]))
+			return -1;
+		a->nmu++;
+	}
+	if (!a->nmu) {
+		bc_err_set(&c->e, "--mu: give a comma-separated list, e.g. 0.3,0.81");
+		return -1;
+	}
+	return 0;
+}
+
+static int ideal_opt(struct bc_cli *c, void *state, int id, const char *arg)
+{
+	struct ideal_args *a = state;
+	static const char *const names[] = { "", "--z-max", "--z-step", "--mu", "--all-loads" };
+
+	if (bc_cli_once(c, &a->seen, id, names[id]))
+		return -1;
+	switch (id) {
+	case O_ZMAX: return bc_cli_num(c, "--z-max", arg, 1e-6, 10, &a->z_max);
+	case O_ZSTEP: return bc_cli_num(c, "--z-step", arg, 1e-6, 10, &a->z_step);
+	case O_MU: return parse_mu_list(c, arg, a);
+	default: return 0;
+	}
+}
+
+static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct bc_load *ld,
+		       struct bc_onode *o, long nrows)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+	struct bc_doc *d = &c->doc;
+	struct bc_onode *arr, *row;
+	double L = v->wheelbase_m, phi = bc_installed_share_low(v);
+	bool linear = bc_installed_is_linear(v);
+	long i;
+	size_t k;
+
+	bc_out_str(d, o, "load", "Load", ld->name);
+	bc_out_num(d, o, "installed_front_share", "Installed front share (low pressure)", BC_Q_NONE, 4, phi);
+	bc_out_num(d, o, "critical_z", "Critical deceleration z_c (both axles lock)", BC_Q_Z, 4,
+		   linear ? bc_critical_z(ld, L, phi) : BC_NAN);
+	bc_out_num(d, o, "liftoff_z", "Rear lift-off at z = a/h", BC_Q_Z, 4, ld->a_m / ld->h_m);
+	arr = bc_out_arr(d, o, "rows", "Ideal distribution");
+	for (i = 0; i <= nrows; i++) {
+		struct bc_ideal_point p;
+
+		if (bc_ideal_at(ld, L, (double)i * a->z_step, &p) != BC_OK)
+			break; /* the rear axle has lifted off: no negative loads */
+		row = bc_out_row(d, arr);
+		bc_out_num(d, row, "z", "z", BC_Q_Z, 3, p.z);
+		bc_out_num(d, row, "front_force", "Ff", BC_Q_FORCE, 1, p.front_force_n);
+		bc_out_num(d, row, "rear_force", "Fr", BC_Q_FORCE, 1, p.rear_force_n);
+		bc_out_num(d, row, "front_share", "Ff/(Ff+Fr)", BC_Q_NONE, 4, p.front_share);
+		bc_out_num(d, row, "front_load", "Wf", BC_Q_FORCE, 1, p.front_load_n);
+		bc_out_num(d, row, "rear_load", "Wr", BC_Q_FORCE, 1, p.rear_load_n);
+	}
+	if (!a->nmu)
+		return;
+	arr = bc_out_arr(d, o, "lockup", "Lockup lines (Ff = intercept + slope Fr)");
+	for (k = 0; k < a->nmu; k++) {
+		struct bc_lockup lk;
+
+		bc_lockup_lines(ld, L, a->mu[k], &lk);
+		row = bc_out_row(d, arr);
+		bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, lk.mu);
+		bc_out_num(d, row, "front_intercept", "front Ff(0)", BC_Q_FORCE, 1, lk.front_intercept_n);
+		bc_out_num(d, row, "front_slope", "front dFf/dFr", BC_Q_NONE, 4, lk.front_slope);
+		bc_out_num(d, row, "rear_intercept", "rear Ff(0)", BC_Q_FORCE, 1, lk.rear_intercept_n);
+		bc_out_num(d, row, "rear_slope", "rear dFf/dFr", BC_Q_NONE, 4, lk.rear_slope);
+		bc_out_num(d, row, "meet_front_force", "meet Ff", BC_Q_FORCE, 1, lk.meet_front_n);
+		bc_out_num(d, row, "meet_rear_force", "meet Fr", BC_Q_FORCE, 1, lk.meet_rear_n);
+	}
+}
+
+int cmd_ideal(struct bc_cli *c, int argc, char **argv)
+{
+	struct ideal_args a;
+	struct bc_doc *d = &c->doc;
+	long nrows;
+	size_t i;
+
+	memset(&a, 0, sizeof a);
+	a.z_max = 1.2;
+	a.z_step = 0.05;
+	if (bc_cli_parse(c, argc, argv, ideal_opts, sizeof ideal_opts / sizeof ideal_opts[0], ideal_opt, &a))
+		return BC_EXIT_USAGE;
+	nrows = bc_cli_steps(c, a.z_step, a.z_max, "--z-step/--z-max");
+	if (nrows < 0)
+		return BC_EXIT_USAGE;
+	if (!(a.seen & (1u << O_ALL))) {
+		ideal_load(c, &a, c->load, &d->root, nrows);
+	} else {
+		struct bc_onode *arr = bc_out_arr(d, &d->root, "loads", "Load conditions");
+
+		for (i = 0; i < c->vdoc.v.nloads; i++)
+			ideal_load(c, &a, &c->vdoc.v.loads[i], bc_out_row(d, arr), nrows);
+	}
+	return BC_EXIT_OK;
+}

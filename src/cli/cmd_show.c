@@ -1,0 +1,119 @@
+/* brakecalc show: the resolved vehicle, every derived value. */
+#include "cli.h"
+
+static int no_opts(struct bc_cli *c, void *state, int id, const char *arg)
+{
+	(void)c;
+	(void)state;
+	(void)id;
+	(void)arg;
+	return 0;
+}
+
+static const char *type_name(enum bc_brake_type t)
+{
+	switch (t) {
+	case BC_BRAKE_GAIN: return "gain";
+	case BC_BRAKE_DISC: return "disc";
+	case BC_BRAKE_DRUM: return "drum";
+	case BC_BRAKE_SCAM: return "s-cam-drum";
+	}
+	return "?";
+}
+
+int cmd_show(struct bc_cli *c, int argc, char **argv)
+{
+	static const char *const axle_names[BC_NAXLES] = { "front", "rear" };
+	struct bc_doc *d = &c->doc;
+	struct bc_onode *r = &d->root, *arr, *row, *o, *b;
+	const struct bc_vehicle *v;
+	const struct bc_hydraulics *h;
+	size_t i;
+
+	if (bc_cli_parse(c, argc, argv, NULL, 0, no_opts, NULL))
+		return BC_EXIT_USAGE;
+	v = &c->vdoc.v;
+	h = &v->hyd;
+	bc_out_str(d, r, "name", "Vehicle", v->name);
+	bc_out_str(d, r, "file", "File", c->vehicle_path);
+	bc_out_num(d, r, "wheelbase", "Wheelbase L", BC_Q_LENGTH, 3, v->wheelbase_m);
+	bc_out_str(d, r, "default_load", "Selected load", c->load->name);
+	bc_out_num(d, r, "installed_front_share", "Installed front share (low pressure)", BC_Q_NONE, 4,
+		   bc_installed_share_low(v));
+	bc_out_num(d, r, "rolling_resistance", "Rolling resistance f_r", BC_Q_NONE, 4, v->rolling_resistance);
+	bc_out_num(d, r, "rotating_mass_factor", "Rotating mass factor", BC_Q_NONE, 3, v->rotating_mass_factor);
+	bc_out_num(d, r, "drag_factor", "Aero drag factor C", BC_Q_DRAG, 5,
+		   c->vdoc.has_aero ? v->drag_c_kg_per_m : BC_NAN);
+
+	arr = bc_out_arr(d, r, "loads", "Load conditions");
+	for (i = 0; i < v->nloads; i++) {
+		const struct bc_load *ld = &v->loads[i];
+		double w = bc_load_weight(ld);
+
+		row = bc_out_row(d, arr);
+		bc_out_str(d, row, "name", "load", ld->name);
+		bc_out_num(d, row, "mass", "m", BC_Q_MASS, 1, ld->mass_kg);
+		bc_out_num(d, row, "weight", "W", BC_Q_FORCE, 1, w);
+		bc_out_num(d, row, "front_static", "Wfs", BC_Q_FORCE, 1, ld->front_static_n);
+		bc_out_num(d, row, "rear_static", "Wrs", BC_Q_FORCE, 1, ld->rear_static_n);
+		bc_out_num(d, row, "front_fraction", "Wfs/W", BC_Q_NONE, 4, ld->front_static_n / w);
+		bc_out_num(d, row, "a", "a", BC_Q_LENGTH, 4, ld->a_m);
+		bc_out_num(d, row, "b", "b", BC_Q_LENGTH, 4, ld->b_m);
+		bc_out_num(d, row, "cg_height", "h", BC_Q_LENGTH, 4, ld->h_m);
+		bc_out_num(d, row, "h_over_l", "h/L", BC_Q_NONE, 4, ld->h_m / v->wheelbase_m);
+	}
+
+	arr = bc_out_arr(d, r, "axles", "Brakes");
+	for (i = 0; i < BC_NAXLES; i++) {
+		const struct bc_axle *ax = &v->axle[i];
+
+		row = bc_out_row(d, arr);
+		bc_out_str(d, row, "axle", "axle", axle_names[i]);
+		bc_out_str(d, row, "type", "type", type_name(ax->type));
+		bc_out_str(d, row, "gain_source", "gain from", ax->type == BC_BRAKE_GAIN || ax->type == BC_BRAKE_SCAM ? "file" : "components");
+		bc_out_num(d, row, "count", "n", BC_Q_COUNT, 0, ax->count);
+		bc_out_num(d, row, "gain", "gain G", BC_Q_GAIN, 3, ax->gain_m3);
+		bc_out_num(d, row, "brake_factor", "C*", BC_Q_NONE, 4, ax->brake_factor);
+		bc_out_num(d, row, "pushout_pressure", "push-out", BC_Q_PRESSURE, 1, ax->pushout_pa);
+		bc_out_num(d, row, "tire_radius", "r", BC_Q_SHORT, 1, ax->tire_radius_m);
+		bc_out_num(d, row, "clearance_time", "clearance", BC_Q_TIME, 3, ax->response.clearance_s);
+		bc_out_num(d, row, "rise_time", "rise", BC_Q_TIME, 3, ax->response.rise_s);
+	}
+
+	o = bc_out_obj(d, r, "valve", "Proportioning valve");
+	bc_out_bool(d, o, "present", "Present", v->valve.present);
+	bc_out_num(d, o, "knee", "Knee", BC_Q_PRESSURE, 1, v->valve.present ? v->valve.knee_pa : BC_NAN);
+	bc_out_num(d, o, "slope", "Slope", BC_Q_NONE, 3, v->valve.present ? v->valve.slope : BC_NAN);
+
+	o = bc_out_obj(d, r, "hydraulics", "Hydraulics");
+	bc_out_bool(d, o, "present", "Present", h->present);
+	bc_out_num(d, o, "pedal_ratio", "Pedal ratio", BC_Q_NONE, 3, h->present ? h->pedal_ratio : BC_NAN);
+	bc_out_num(d, o, "master_cylinder_diameter", "Master cylinder diameter", BC_Q_SHORT, 2,
+		   h->present ? h->mc_diameter_m : BC_NAN);
+	b = bc_out_obj(d, o, "booster", "Booster");
+	bc_out_bool(d, b, "present", "Present", h->booster.present);
+	bc_out_num(d, b, "ratio", "Boost ratio", BC_Q_NONE, 3, h->booster.present ? h->booster.ratio : BC_NAN);
+	bc_out_num(d, b, "diameter", "Diaphragm diameter", BC_Q_SHORT, 1,
+		   h->booster.present && h->booster.diameter_m > 0 ? h->booster.diameter_m : BC_NAN);
+	bc_out_num(d, b, "vacuum", "Vacuum (pressure difference)", BC_Q_PRESSURE, 2,
+		   h->booster.present && h->booster.vacuum_pa > 0 ? h->booster.vacuum_pa : BC_NAN);
+	bc_out_num(d, o, "compliance_volume", "Compliance volume", BC_Q_VOLUME, 3,
+		   h->compliance_pa > 0 ? h->compliance_m3 : BC_NAN);
+	bc_out_num(d, o, "compliance_pressure", "Compliance at pressure", BC_Q_PRESSURE, 1,
+		   h->compliance_pa > 0 ? h->compliance_pa : BC_NAN);
+
+	o = bc_out_obj(d, r, "response", "Response");
+	bc_out_bool(d, o, "per_axle", "Per axle", v->per_axle_response);
+
+	if (v->nreqs) {
+		arr = bc_out_arr(d, r, "requirements", "Requirements");
+		for (i = 0; i < v->nreqs; i++) {
+			row = bc_out_row(d, arr);
+			bc_out_str(d, row, "name", "name", v->reqs[i].name);
+			bc_out_str(d, row, "load", "load", v->loads[v->reqs[i].load].name);
+			bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, v->reqs[i].mu);
+			bc_out_num(d, row, "required_z", "z", BC_Q_Z, 4, v->reqs[i].z);
+		}
+	}
+	return BC_EXIT_OK;
+}

@@ -1,0 +1,205 @@
+/* brakecalc stop: stopping distance, time, energy and power (SPEC 4.7). */
+#include <string.h>
+
+#include "cli.h"
+
+enum {
+	O_SPEED = 1, O_FINAL, O_DECEL, O_FORCE, O_PRESSURE, O_PEDAL, O_MU, O_GRADE, O_NO_AERO,
+	O_NO_ROLLING, O_CLEARANCE, O_RISE
+};
+
+static const struct bc_optdef stop_opts[] = {
+	{ "speed", 1, O_SPEED },       { "final-speed", 1, O_FINAL }, { "decel", 1, O_DECEL },
+	{ "force", 1, O_FORCE },       { "pressure", 1, O_PRESSURE }, { "pedal-force", 1, O_PEDAL },
+	{ "mu", 1, O_MU },             { "grade", 1, O_GRADE },       { "no-aero", 0, O_NO_AERO },
+	{ "no-rolling", 0, O_NO_ROLLING }, { "clearance-time", 1, O_CLEARANCE },
+	{ "rise-time", 1, O_RISE },
+};
+
+struct stop_args {
+	unsigned seen;
+	int mode; /* O_DECEL .. O_MU */
+	const char *mode_opt;
+	double speed, final_speed, value, grade, clearance, rise;
+};
+
+static const char *const mode_names[] = {
+	[O_DECEL] = "decel", [O_FORCE] = "force", [O_PRESSURE] = "pressure",
+	[O_PEDAL] = "pedal-force", [O_MU] = "mu",
+};
+
+static int stop_opt(struct bc_cli *c, void *state, int id, const char *arg)
+{
+	struct stop_args *a = state;
+	char opt[32];
+
+	snprintf(opt, sizeof opt, "--%s", id >= O_DECEL && id <= O_MU ? mode_names[id] : "option");
+	if (id >= O_DECEL && id <= O_MU) {
+		if (a->mode) {
+			bc_err_set(&c->e, "--%s and --%s: give exactly one way to say how hard it brakes",
+				   mode_names[a->mode], mode_names[id]);
+			return -1;
+		}
+		a->mode = id;
+	}
+	if (bc_cli_once(c, &a->seen, id, opt))
+		return -1;
+	switch (id) {
+	case O_SPEED: return bc_cli_qty(c, "--speed", arg, BC_DIM_SPEED, 0, &a->speed);
+	case O_FINAL: return bc_cli_qty(c, "--final-speed", arg, BC_DIM_SPEED, 0, &a->final_speed);
+	case O_DECEL: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->value);
+	case O_FORCE: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
+	case O_PRESSURE: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->value);
+	case O_PEDAL: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
+	case O_MU: return bc_cli_num(c, opt, arg, 0, 10, &a->value);
+	case O_GRADE: return bc_cli_qty(c, "--grade", arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
+	case O_CLEARANCE: return bc_cli_qty(c, "--clearance-time", arg, BC_DIM_TIME, 0, &a->clearance);
+	case O_RISE: return bc_cli_qty(c, "--rise-time", arg, BC_DIM_TIME, 0, &a->rise);
+	default: return 0;
+	}
+}
+
+#define SEEN(a, id) ((a)->seen & (1u << (id)))
+
+/* Brake force and its front share for the chosen mode. */
+static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, double *share,
+		       const char **limiting)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+	const struct bc_load *ld = c->load;
+	double ff = 0, fr = 0, pa = 0;
+	struct bc_mu_point mp;
+
+	*limiting = NULL;
+	switch (a->mode) {
+	case O_DECEL:
+	case O_FORCE:
+		*fb = a->mode == O_DECEL ? a->value * v->rotating_mass_factor * ld->mass_kg : a->value;
+		if (!(*fb >= 0)) {
+			bc_err_set(&c->e, "--%s must be >= 0", mode_names[a->mode]);
+			return -1;
+		}
+		/* The share the installed brakes would have at that force. */
+		if (bc_pressure_for_force(v, *fb, &pa) == BC_OK)
+			bc_forces_at_pressure(v, pa, &ff, &fr);
+		break;
+	case O_PEDAL:
+		if (!v->hyd.present)
+			return bc_cli_needs(c, "stop --pedal-force", "hydraulics"), -1;
+		if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
+			return bc_cli_needs(c, "stop --pedal-force", "hydraulics.booster.ratio"), -1;
+		if (!(a->value >= 0) || bc_line_pressure(&v->hyd, a->value, &pa) != BC_OK) {
+			bc_err_set(&c->e, "--pedal-force: must be >= 0");
+			return -1;
+		}
+		bc_forces_at_pressure(v, pa, &ff, &fr);
+		*fb = ff + fr;
+		break;
+	case O_PRESSURE:
+		if (!(a->value >= 0)) {
+			bc_err_set(&c->e, "--pressure must be >= 0");
+			return -1;
+		}
+		bc_forces_at_pressure(v, a->value, &ff, &fr);
+		*fb = ff + fr;
+		break;
+	case O_MU:
+		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, a->value, &mp) != BC_OK) {
+			bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g", a->value);
+			return -1;
+		}
+		*fb = mp.z_max * bc_load_weight(ld);
+		bc_forces_at_pressure(v, mp.lock_pressure_pa[mp.limiting], &ff, &fr);
+		*limiting = mp.limiting == BC_FRONT ? "front" : "rear";
+		break;
+	default:
+		bc_err_set(&c->e, "say how hard it brakes: --decel, --force, --pressure, --pedal-force or --mu");
+		return -1;
+	}
+	*share = ff + fr > 0 ? ff / (ff + fr) : bc_installed_share_low(v);
+	if (isnan(*share))
+		*share = 0.5;
+	return 0;
+}
+
+int cmd_stop(struct bc_cli *c, int argc, char **argv)
+{
+	struct stop_args a;
+	struct bc_stop_in in;
+	struct bc_stop_out o;
+	const struct bc_vehicle *v;
+	struct bc_doc *d = &c->doc;
+	struct bc_onode *r = &d->root;
+	const char *limiting;
+	enum bc_status st;
+	int i;
+
+	memset(&a, 0, sizeof a);
+	memset(&in, 0, sizeof in);
+	if (bc_cli_parse(c, argc, argv, stop_opts, sizeof stop_opts / sizeof stop_opts[0], stop_opt, &a))
+		return BC_EXIT_USAGE;
+	v = &c->vdoc.v;
+	if (!SEEN(&a, O_SPEED)) {
+		bc_err_set(&c->e, "stop needs --speed");
+		return BC_EXIT_USAGE;
+	}
+	if (a.final_speed > a.speed) {
+		bc_err_set(&c->e, "--final-speed must not exceed --speed");
+		return BC_EXIT_USAGE;
+	}
+	if (brake_force(c, &a, &in.brake_force_n, &in.front_share, &limiting))
+		return BC_EXIT_USAGE;
+	in.v0_mps = a.speed;
+	in.v1_mps = a.final_speed;
+	in.grade = a.grade;
+	in.aero = !SEEN(&a, O_NO_AERO);
+	in.rolling = !SEEN(&a, O_NO_ROLLING);
+	for (i = 0; i < BC_NAXLES; i++) {
+		in.resp[i] = v->axle[i].response;
+		if (SEEN(&a, O_CLEARANCE))
+			in.resp[i].clearance_s = a.clearance;
+		if (SEEN(&a, O_RISE))
+			in.resp[i].rise_s = a.rise;
+	}
+	st = bc_stop(v, c->load, &in, &o);
+	if (st == BC_ENOSTOP) {
+		if (!isnan(o.terminal_speed_mps))
+			bc_err_set(&c->e, "the vehicle cannot stop: on this grade it only slows to %.2f km/h "
+				   "(brakes and drag balance the downhill force)", o.terminal_speed_mps * 3.6);
+		else
+			bc_err_set(&c->e, "the vehicle cannot stop: the brakes do not hold it on this grade "
+				   "(retarding force %.1f N <= 0)", o.f0_n);
+		return BC_EXIT_USAGE;
+	}
+	if (st != BC_OK) {
+		bc_err_set(&c->e, "stop: %s", bc_status_str(st));
+		return BC_EXIT_USAGE;
+	}
+	bc_out_str(d, r, "load", "Load", c->load->name);
+	bc_out_str(d, r, "mode", "Brake input", mode_names[a.mode]);
+	bc_out_num(d, r, "initial_speed", "Initial speed", BC_Q_SPEED, 2, a.speed);
+	bc_out_num(d, r, "final_speed", "Final speed", BC_Q_SPEED, 2, a.final_speed);
+	bc_out_num(d, r, "grade", "Grade (rise/run)", BC_Q_PERCENT, 2, a.grade);
+	bc_out_num(d, r, "brake_force", "Brake force", BC_Q_FORCE, 1, o.brake_force_n);
+	bc_out_num(d, r, "front_share", "Front share of brake force", BC_Q_NONE, 4, in.front_share);
+	if (limiting)
+		bc_out_str(d, r, "limiting_axle", "Axle that limits (locks first)", limiting);
+	bc_out_num(d, r, "deceleration", "Brake-only deceleration", BC_Q_ACCEL, 3, o.deceleration_mps2);
+	bc_out_num(d, r, "z", "z = D/g0", BC_Q_Z, 4, o.z);
+	bc_out_num(d, r, "distance", "Distance (total)", BC_Q_LENGTH, 2, o.distance_m);
+	bc_out_num(d, r, "time", "Time (total)", BC_Q_TIME, 3, o.time_s);
+	bc_out_num(d, r, "response_distance", "Distance while the brakes apply", BC_Q_LENGTH, 2,
+		   o.response_distance_m);
+	bc_out_num(d, r, "response_time", "Time while the brakes apply", BC_Q_TIME, 3, o.response_time_s);
+	bc_out_num(d, r, "braking_distance", "Distance at full brake force", BC_Q_LENGTH, 2,
+		   o.braking_distance_m);
+	bc_out_num(d, r, "braking_time", "Time at full brake force", BC_Q_TIME, 3, o.braking_time_s);
+	bc_out_num(d, r, "approx_distance", "Standard approximation v0(t1+t2/2)+v0^2/2D", BC_Q_LENGTH, 2,
+		   o.approx_distance_m);
+	bc_out_num(d, r, "kinetic_energy", "Kinetic energy", BC_Q_ENERGY, 1, o.kinetic_energy_j);
+	bc_out_num(d, r, "brake_energy", "Energy absorbed by the brakes", BC_Q_ENERGY, 1, o.brake_energy_j);
+	bc_out_num(d, r, "power_initial", "Brake power at application", BC_Q_POWER, 1, o.power_initial_w);
+	bc_out_num(d, r, "power_mean", "Mean brake power", BC_Q_POWER, 1, o.power_mean_w);
+	bc_out_num(d, r, "mfdd", "MFDD (ECE R13 / ISO 611)", BC_Q_ACCEL, 3, o.mfdd_mps2);
+	return BC_EXIT_OK;
+}

@@ -1,0 +1,183 @@
+/* The dispatcher: git-style table of subcommands; --help is generated from it. */
+#include <errno.h>
+#include <string.h>
+
+#include "cli.h"
+
+struct bc_cmd {
+	const char *name;
+	int (*run)(struct bc_cli *c, int argc, char **argv);
+	const char *summary;
+	const char *usage;
+};
+
+static const struct bc_cmd commands[] = {
+	{ "show", cmd_show, "print the resolved vehicle (every derived value)",
+	  "brakecalc show VEHICLE.yaml [--load NAME] [--set KEY=VALUE]...\n" },
+	{ "stop", cmd_stop, "stopping distance, time, energy and power",
+	  "brakecalc stop VEHICLE.yaml --speed V\n"
+	  "       (--decel D | --force F | --pressure P | --pedal-force F | --mu MU)\n"
+	  "       [--final-speed V] [--grade G] [--no-aero] [--no-rolling]\n"
+	  "       [--clearance-time T] [--rise-time T]\n" },
+	{ "ideal", cmd_ideal, "ideal front/rear distribution, lockup lines, critical deceleration",
+	  "brakecalc ideal VEHICLE.yaml [--z-max Z] [--z-step Z] [--mu LIST] [--all-loads]\n" },
+	{ "efficiency", cmd_efficiency, "braking efficiency vs application pressure or friction",
+	  "brakecalc efficiency VEHICLE.yaml [--pressure-max P] [--pressure-step P]\n"
+	  "brakecalc efficiency VEHICLE.yaml --vs-mu [--mu-max MU] [--mu-step MU]\n" },
+};
+
+#define NCOMMANDS (sizeof commands / sizeof commands[0])
+
+static const char global_usage[] =
+	"global options (before or after the subcommand):\n"
+	"  -f, --format table|csv|json   output format (default table)\n"
+	"  -u, --units si|us             units of table and CSV output (default si)\n"
+	"      --load NAME               load condition (default: the first in the file)\n"
+	"      --set KEY=VALUE           override a vehicle-file value by its dotted path\n"
+	"  -h, --help                    this help; brakecalc help SUBCOMMAND\n"
+	"      --version                 print the version\n"
+	"exit status: 0 success, 1 a checked requirement is not met, 2 usage or input error\n";
+
+static void usage_all(FILE *f)
+{
+	size_t i;
+
+	fputs("usage: brakecalc [GLOBAL] SUBCOMMAND VEHICLE.yaml [OPTIONS]\n\nsubcommands:\n", f);
+	for (i = 0; i < NCOMMANDS; i++)
+		fprintf(f, "  %-12s %s\n", commands[i].name, commands[i].summary);
+	fputs("  help         help on a subcommand\n\n", f);
+	fputs(global_usage, f);
+	fputs("\nsee brakecalc(1) and brakecalc-vehicle(5)\n", f);
+}
+
+static void usage_cmd(FILE *f, const struct bc_cmd *cmd)
+{
+	fprintf(f, "brakecalc %s: %s\nusage: %s\n%s\nsee brakecalc(1)\n", cmd->name, cmd->summary,
+		cmd->usage, global_usage);
+}
+
+static const struct bc_cmd *find_cmd(const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < NCOMMANDS; i++)
+		if (strcmp(commands[i].name, name) == 0)
+			return &commands[i];
+	return NULL;
+}
+
+static int unknown_cmd(FILE *err, const char *name)
+{
+	const char *names[NCOMMANDS];
+	const char *hint;
+	size_t i;
+
+	for (i = 0; i < NCOMMANDS; i++)
+		names[i] = commands[i].name;
+	hint = bc_did_you_mean(name, names, NCOMMANDS);
+	if (hint)
+		fprintf(err, "brakecalc: unknown command '%.60s' (did you mean '%s'?)\n", name, hint);
+	else
+		fprintf(err, "brakecalc: unknown command '%.60s' (see brakecalc --help)\n", name);
+	return BC_EXIT_USAGE;
+}
+
+/* Global options that take their value in the next argument. */
+static int takes_value(const char *a)
+{
+	return strcmp(a, "-f") == 0 || strcmp(a, "-u") == 0 || strcmp(a, "--format") == 0 ||
+	       strcmp(a, "--units") == 0 || strcmp(a, "--load") == 0 || strcmp(a, "--set") == 0;
+}
+
+static int wants_help(int argc, char **argv)
+{
+	int i;
+
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--") == 0)
+			return 0;
+		if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0)
+			return 1;
+	}
+	return 0;
+}
+
+static int finish_output(struct bc_cli *c, int rc)
+{
+	if (rc != BC_EXIT_USAGE && bc_doc_write(c->out, &c->doc, c->fmt, c->units) != 0) {
+		fprintf(c->err, "brakecalc: out of memory\n");
+		rc = BC_EXIT_USAGE;
+	}
+	if (fflush(c->out) != 0 || ferror(c->out)) {
+		fprintf(c->err, "brakecalc: writing output failed: %s\n", strerror(errno));
+		rc = BC_EXIT_USAGE;
+	}
+	return rc;
+}
+
+int bc_main(int argc, char **argv, FILE *out, FILE *err)
+{
+	static char *sub_argv[1024];
+	struct bc_cli c;
+	const struct bc_cmd *cmd;
+	int i = 1, j, n = 0, rc;
+
+	if (argc < 2) {
+		usage_all(err);
+		return BC_EXIT_USAGE;
+	}
+	if (argc > 1000) {
+		fprintf(err, "brakecalc: too many arguments\n");
+		return BC_EXIT_USAGE;
+	}
+	while (i < argc && argv[i][0] == '-' && argv[i][1] != '\0') {
+		if (strcmp(argv[i], "--version") == 0) {
+			fprintf(out, "brakecalc %s\n", BC_VERSION);
+			return fflush(out) == 0 ? BC_EXIT_OK : BC_EXIT_USAGE;
+		}
+		if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
+			usage_all(out);
+			return BC_EXIT_OK;
+		}
+		i += takes_value(argv[i]) ? 2 : 1;
+	}
+	if (i >= argc) {
+		fprintf(err, "brakecalc: missing subcommand (see brakecalc --help)\n");
+		return BC_EXIT_USAGE;
+	}
+	if (strcmp(argv[i], "help") == 0) {
+		if (i + 1 >= argc) {
+			usage_all(out);
+			return BC_EXIT_OK;
+		}
+		cmd = find_cmd(argv[i + 1]);
+		if (!cmd)
+			return unknown_cmd(err, argv[i + 1]);
+		usage_cmd(out, cmd);
+		return BC_EXIT_OK;
+	}
+	cmd = find_cmd(argv[i]);
+	if (!cmd)
+		return unknown_cmd(err, argv[i]);
+	/* argv without the subcommand word: globals may stand on either side. */
+	for (j = 0; j < argc; j++)
+		if (j != i)
+			sub_argv[n++] = argv[j];
+	sub_argv[n] = NULL;
+	if (wants_help(n, sub_argv)) {
+		usage_cmd(out, cmd);
+		return BC_EXIT_OK;
+	}
+	memset(&c, 0, sizeof c);
+	c.out = out;
+	c.err = err;
+	bc_doc_init(&c.doc);
+	rc = cmd->run(&c, n, sub_argv);
+	if (rc == BC_EXIT_USAGE)
+		fprintf(err, "brakecalc: %s\n", c.e.msg);
+	rc = finish_output(&c, rc);
+	bc_doc_free(&c.doc);
+	if (c.have_vehicle)
+		bc_vehicle_doc_release(&c.vdoc);
+	return rc;
+}

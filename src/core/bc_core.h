@@ -1,0 +1,242 @@
+/*
+ * brakecalc physics core: plain structs of SI doubles in, results out.
+ * No I/O, no globals, no allocation: every function here is pure and can be
+ * unit-tested on its own. Equations follow ../shared/SPEC.md section 4.
+ */
+#ifndef BC_CORE_H
+#define BC_CORE_H
+
+#include <math.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#define BC_G0 9.80665 /* m/s^2, standard gravity */
+#define BC_PI 3.14159265358979323846
+#define BC_NAN ((double)NAN)      /* undefined result: JSON null */
+#define BC_INF ((double)INFINITY)
+
+enum bc_status {
+	BC_OK = 0,
+	BC_EINVAL,   /* an input is out of its physical range */
+	BC_ENOSTOP,  /* the retarding force cannot bring the vehicle to the speed asked */
+	BC_ELIFTOFF, /* rear axle lifts off: z >= a/h */
+	BC_ENOROOT,  /* no solution (an axle cannot lock, a target cannot be reached) */
+	BC_EOPT      /* the optimizer failed */
+};
+
+const char *bc_status_str(enum bc_status s);
+
+enum bc_axle_id { BC_FRONT = 0, BC_REAR = 1, BC_NAXLES = 2 };
+
+/* A load condition resolved to what every model needs. */
+struct bc_load {
+	const char *name;
+	double mass_kg;
+	double front_static_n; /* Wfs */
+	double rear_static_n;  /* Wrs */
+	double a_m;            /* CG to front axle */
+	double b_m;            /* CG to rear axle */
+	double h_m;            /* CG height */
+};
+
+enum bc_brake_type { BC_BRAKE_GAIN = 0, BC_BRAKE_DISC, BC_BRAKE_DRUM, BC_BRAKE_SCAM };
+enum bc_shoe_kind { BC_SHOE_LEADING = 0, BC_SHOE_TRAILING };
+enum bc_shoe_layout { BC_SHOES_LEADING_TRAILING = 0, BC_SHOES_TWO_LEADING, BC_SHOES_TWO_TRAILING };
+
+/* Simple drum shoe pivoted at one end (Gillespie 3-16). Arms in m. */
+struct bc_shoes {
+	enum bc_shoe_layout layout;
+	double e_m; /* actuation force arm */
+	double m_m; /* normal force arm */
+	double n_m; /* friction force arm */
+	double lining_mu;
+};
+
+struct bc_response {
+	double clearance_s; /* no force during this time */
+	double rise_s;      /* force rises linearly to full during this time */
+};
+
+/* Brakes of one axle. gain_m3 is torque per pressure of one brake (N*m/Pa = m^3). */
+struct bc_axle {
+	int count;
+	enum bc_brake_type type;
+	double gain_m3;          /* resolved gain, one brake */
+	double brake_factor;     /* C*; NaN when only a gain was given */
+	double piston_diameter_m;
+	int pistons;             /* per side (disc) or per wheel cylinder (drum) */
+	double effective_radius_m;
+	double pad_friction;
+	bool has_shoes;
+	struct bc_shoes shoes;
+	double pushout_pa;
+	double tire_radius_m;
+	struct bc_response response;
+};
+
+struct bc_valve {
+	bool present;
+	double knee_pa;
+	double slope;
+};
+
+struct bc_booster {
+	bool present;
+	double ratio;      /* NaN when the file leaves it to `booster` */
+	double diameter_m; /* 0 when not given */
+	double vacuum_pa;  /* pressure difference below atmosphere */
+};
+
+struct bc_hydraulics {
+	bool present;
+	double pedal_ratio;
+	double mc_diameter_m;
+	struct bc_booster booster;
+	double compliance_m3;     /* fluid volume taken by the system ... */
+	double compliance_pa;     /* ... at this pressure; 0/0 when absent */
+};
+
+struct bc_requirement {
+	const char *name;
+	size_t load;   /* index into the vehicle's loads */
+	double mu;
+	double z;      /* required deceleration / g0 */
+};
+
+/* The resolved vehicle. Arrays are owned by whoever built it (the loader). */
+struct bc_vehicle {
+	const char *name;
+	double wheelbase_m;
+	const struct bc_load *loads;
+	size_t nloads;
+	struct bc_axle axle[BC_NAXLES];
+	struct bc_valve valve;
+	struct bc_hydraulics hyd;
+	double drag_c_kg_per_m;   /* aero: F = C v^2 */
+	double rolling_resistance;
+	double rotating_mass_factor;
+	bool per_axle_response;   /* response given per axle */
+	const struct bc_requirement *reqs;
+	size_t nreqs;
+};
+
+/* ---- vehicle.c: geometry, components, pressures and forces ---- */
+
+/* Fill a, b and the rear static load from mass, Wfs, h and L. */
+enum bc_status bc_load_resolve(struct bc_load *ld, double wheelbase_m);
+double bc_load_weight(const struct bc_load *ld);
+
+/* Disc brake factor and gain: C* = 2 mu, G = C* A r_eff (SPEC 4.5). */
+double bc_disc_brake_factor(double pad_mu);
+double bc_piston_area(int pistons, double diameter_m);
+/* Drum C* from shoe geometry (Gillespie 3-16); BC_EINVAL for a self-locking shoe. */
+enum bc_status bc_drum_brake_factor(const struct bc_shoes *s, double *cstar);
+/* Resolve gain_m3 (and brake_factor) of an axle from its components. */
+enum bc_status bc_axle_resolve(struct bc_axle *ax);
+
+/* Rear pressure from application pressure through the valve (3-32). */
+double bc_valve_rear_pressure(const struct bc_valve *v, double pa);
+/* Ground force of one axle at its own line pressure (3-31). */
+double bc_axle_force(const struct bc_axle *ax, double p_pa);
+/* Front and rear ground forces at application pressure pa. */
+void bc_forces_at_pressure(const struct bc_vehicle *v, double pa, double *ff, double *fr);
+/* Axle force per unit pressure above push-out: n G / r. */
+double bc_axle_force_per_pa(const struct bc_axle *ax);
+
+/* ---- distribution.c: ideal distribution, lockup, efficiency (4.1-4.3) ---- */
+
+struct bc_axle_loads { double front_n, rear_n; };
+/* Dynamic axle loads at z; BC_ELIFTOFF when z >= a/h. */
+enum bc_status bc_dynamic_loads(const struct bc_load *ld, double L, double z, struct bc_axle_loads *out);
+
+struct bc_ideal_point {
+	double z, front_force_n, rear_force_n, front_share, front_load_n, rear_load_n;
+};
+enum bc_status bc_ideal_at(const struct bc_load *ld, double L, double z, struct bc_ideal_point *out);
+
+/* Installed front share when both axles' forces are proportional to pressure
+ * through the origin (no push-out difference, no valve acting); NaN otherwise.
+ * With a valve, this is the share below the knee. */
+double bc_installed_share_low(const struct bc_vehicle *v);
+/* True when the installed curve is a straight line through the origin. */
+bool bc_installed_is_linear(const struct bc_vehicle *v);
+/* z_c = (phi L - b)/h (4.1). */
+double bc_critical_z(const struct bc_load *ld, double L, double phi);
+
+/* Lockup lines on mu (Gillespie 3-27/3-28), in the diagram convention
+ * Ff = intercept + slope * Fr. */
+struct bc_lockup {
+	double mu;
+	double front_intercept_n, front_slope; /* front lockup line */
+	double rear_intercept_n, rear_slope;   /* rear lockup line, also as Ff(Fr) */
+	double meet_front_n, meet_rear_n;      /* intersection = ideal point at z = mu */
+};
+enum bc_status bc_lockup_lines(const struct bc_load *ld, double L, double mu, struct bc_lockup *out);
+
+struct bc_pressure_point {
+	double pressure_front_pa, pressure_rear_pa, force_front_n, force_rear_n, z;
+	double load_front_n, load_rear_n, mu_front, mu_rear, efficiency;
+};
+/* Gillespie's efficiency table at one application pressure (4.3). */
+enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
+					 double pa, struct bc_pressure_point *out);
+
+struct bc_mu_point {
+	double mu;
+	double lock_pressure_pa[BC_NAXLES]; /* NaN when that axle cannot lock */
+	double efficiency_axle[BC_NAXLES];  /* NaN when that axle cannot lock */
+	double efficiency;                  /* vehicle: the smaller */
+	double z_max;                       /* efficiency * mu */
+	enum bc_axle_id limiting;
+};
+/* Lock pressure of one axle on mu along the installed curve, exact by segments. */
+enum bc_status bc_lock_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
+				enum bc_axle_id axle, double mu, double *pa);
+enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
+				   double mu, struct bc_mu_point *out);
+/* Fixed-share closed forms of 4.3 (NaN where that axle cannot lock). */
+double bc_fixed_share_eff_front(const struct bc_load *ld, double L, double phi, double mu);
+double bc_fixed_share_eff_rear(const struct bc_load *ld, double L, double phi, double mu);
+/* Application pressure at which the two axles together give force_n. */
+enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n, double *pa);
+/* Application pressure at which both axles have locked on mu = 1 (display default). */
+double bc_pressure_both_locked(const struct bc_vehicle *v, const struct bc_load *ld);
+
+/* ---- stop.c: stopping distance and time (4.7) ---- */
+
+struct bc_stop_in {
+	double v0_mps, v1_mps;
+	double brake_force_n;     /* full brake force, both axles */
+	double front_share;       /* of brake_force_n, for per-axle response */
+	double grade;             /* tan(theta), + uphill */
+	bool aero, rolling;
+	struct bc_response resp[BC_NAXLES]; /* equal for both when given once */
+};
+
+struct bc_stop_out {
+	double brake_force_n, deceleration_mps2, z;
+	double mass_eff_kg;
+	double f0_n;              /* F_b + rolling + grade at full brake */
+	double distance_m, time_s;
+	double response_distance_m, response_time_s; /* until full force on both axles */
+	double braking_distance_m, braking_time_s;   /* after that */
+	double approx_distance_m; /* v0 (t1 + t2/2) + v0^2/(2 D), D = F0/M */
+	double kinetic_energy_j, brake_energy_j;
+	double power_initial_w, power_mean_w;
+	double mfdd_mps2;         /* NaN when the run does not pass 0.1 v0 */
+	double terminal_speed_mps;/* NaN unless F0 < 0 with aero */
+};
+
+enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
+		       const struct bc_stop_in *in, struct bc_stop_out *out);
+
+/* ---- booster.c: pedal, booster, master cylinder (4.6) ---- */
+
+/* Booster input force at saturation, dp A_b / (B - 1); inf without a diaphragm. */
+double bc_booster_saturation_input(const struct bc_booster *b);
+/* Booster output for an input force, with the saturation knee. */
+double bc_booster_output(const struct bc_booster *b, double f_in);
+/* Line pressure for a pedal force (booster ratio must be known). */
+enum bc_status bc_line_pressure(const struct bc_hydraulics *h, double pedal_n, double *p_pa);
+
+#endif

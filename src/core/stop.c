@@ -1,0 +1,339 @@
+/*
+ * Stopping distance and time (SPEC 4.7, Gillespie 3-1..3-12, seed 002 eq 13-14).
+ *
+ * While the brakes apply (clearance then linear rise, per axle) the brake force
+ * depends on time, and with aero drag M dv/dt = -(Fb(t) + R + C v^2) is a Riccati
+ * equation with no elementary solution: that phase is integrated with an
+ * embedded Dormand-Prince 5(4) pair under a relative tolerance of 1e-12 (local
+ * error per step), split at every kink of Fb(t). Without aero the right-hand
+ * side is a polynomial in t of degree 1 and the fifth-order stage set integrates
+ * it exactly. Once every brake is at full force, the closed forms of SPEC 4.7
+ * take over.
+ */
+#include <math.h>
+
+#include "bc_core.h"
+
+#define STOP_RTOL 1e-12
+#define STOP_MAX_STEPS 200000
+
+struct stop_sys {
+	double M, R, C, fb;
+	double share[BC_NAXLES];
+	struct bc_response resp[BC_NAXLES];
+};
+
+/* State integrated over time: speed, distance, brake energy. */
+struct stop_state { double v, s, e; };
+
+static double ramp(const struct bc_response *r, double t)
+{
+	if (t <= r->clearance_s)
+		return 0.0;
+	if (t >= r->clearance_s + r->rise_s)
+		return 1.0;
+	return (t - r->clearance_s) / r->rise_s;
+}
+
+static double brake_force_at(const struct stop_sys *y, double t)
+{
+	return y->fb * (y->share[BC_FRONT] * ramp(&y->resp[BC_FRONT], t) +
+			y->share[BC_REAR] * ramp(&y->resp[BC_REAR], t));
+}
+
+static void deriv(const struct stop_sys *y, double t, const struct stop_state *x, struct stop_state *d)
+{
+	double fb = brake_force_at(y, t);
+
+	d->v = -(fb + y->R + y->C * x->v * x->v) / y->M;
+	d->s = x->v;
+	d->e = fb * x->v;
+}
+
+static void axpy(struct stop_state *o, const struct stop_state *x, double h,
+		 const struct stop_state *k, double c)
+{
+	o->v = x->v + h * c * k->v;
+	o->s = x->s + h * c * k->s;
+	o->e = x->e + h * c * k->e;
+}
+
+/* One Dormand-Prince step; returns the error estimate (relative, on v and s). */
+static double dp45_step(const struct stop_sys *y, double t, const struct stop_state *x, double h,
+			struct stop_state *out)
+{
+	static const double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+	static const double a21 = 1.0 / 5;
+	static const double a31 = 3.0 / 40, a32 = 9.0 / 40;
+	static const double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
+	static const double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
+			    a54 = -212.0 / 729;
+	static const double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
+			    a64 = 49.0 / 176, a65 = -5103.0 / 18656;
+	static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784,
+			    b6 = 11.0 / 84;
+	static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
+			    e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+	struct stop_state k1, k2, k3, k4, k5, k6, k7, tmp;
+	double ev, es, sv, ss;
+
+	deriv(y, t, x, &k1);
+	axpy(&tmp, x, h, &k1, a21);
+	deriv(y, t + c2 * h, &tmp, &k2);
+	tmp.v = x->v + h * (a31 * k1.v + a32 * k2.v);
+	tmp.s = x->s + h * (a31 * k1.s + a32 * k2.s);
+	tmp.e = x->e + h * (a31 * k1.e + a32 * k2.e);
+	deriv(y, t + c3 * h, &tmp, &k3);
+	tmp.v = x->v + h * (a41 * k1.v + a42 * k2.v + a43 * k3.v);
+	tmp.s = x->s + h * (a41 * k1.s + a42 * k2.s + a43 * k3.s);
+	tmp.e = x->e + h * (a41 * k1.e + a42 * k2.e + a43 * k3.e);
+	deriv(y, t + c4 * h, &tmp, &k4);
+	tmp.v = x->v + h * (a51 * k1.v + a52 * k2.v + a53 * k3.v + a54 * k4.v);
+	tmp.s = x->s + h * (a51 * k1.s + a52 * k2.s + a53 * k3.s + a54 * k4.s);
+	tmp.e = x->e + h * (a51 * k1.e + a52 * k2.e + a53 * k3.e + a54 * k4.e);
+	deriv(y, t + c5 * h, &tmp, &k5);
+	tmp.v = x->v + h * (a61 * k1.v + a62 * k2.v + a63 * k3.v + a64 * k4.v + a65 * k5.v);
+	tmp.s = x->s + h * (a61 * k1.s + a62 * k2.s + a63 * k3.s + a64 * k4.s + a65 * k5.s);
+	tmp.e = x->e + h * (a61 * k1.e + a62 * k2.e + a63 * k3.e + a64 * k4.e + a65 * k5.e);
+	deriv(y, t + h, &tmp, &k6);
+	out->v = x->v + h * (b1 * k1.v + b3 * k3.v + b4 * k4.v + b5 * k5.v + b6 * k6.v);
+	out->s = x->s + h * (b1 * k1.s + b3 * k3.s + b4 * k4.s + b5 * k5.s + b6 * k6.s);
+	out->e = x->e + h * (b1 * k1.e + b3 * k3.e + b4 * k4.e + b5 * k5.e + b6 * k6.e);
+	deriv(y, t + h, out, &k7);
+	ev = h * (e1 * k1.v + e3 * k3.v + e4 * k4.v + e5 * k5.v + e6 * k6.v + e7 * k7.v);
+	es = h * (e1 * k1.s + e3 * k3.s + e4 * k4.s + e5 * k5.s + e6 * k6.s + e7 * k7.s);
+	sv = fmax(fabs(x->v), fabs(out->v)) + 1e-3;
+	ss = fmax(fabs(x->s), fabs(out->s)) + 1e-3;
+	return fmax(fabs(ev) / sv, fabs(es) / ss);
+}
+
+/* Speeds whose crossing the stop records: the end, and MFDD's 0.8 v0 and 0.1 v0. */
+enum { EV_END, EV_B, EV_E, EV_N };
+
+struct stop_track {
+	double speed[EV_N];
+	double dist[EV_N];
+	double when[EV_N];
+	bool hit[EV_N];
+	double e_end; /* brake energy at the end */
+};
+
+/* Record a crossing inside the accepted step (t, x) -> (t + h, xn) by bisection
+ * on the step length, re-integrating from the step start. */
+static void find_crossings(const struct stop_sys *y, double t, const struct stop_state *x, double h,
+			   const struct stop_state *xn, struct stop_track *tr)
+{
+	int i, it;
+
+	for (i = 0; i < EV_N; i++) {
+		double lo = 0, hi = h;
+		struct stop_state m = *xn;
+
+		if (tr->hit[i] || !(xn->v <= tr->speed[i]))
+			continue;
+		if (x->v <= tr->speed[i]) {
+			lo = hi = 0;
+			m = *x;
+		}
+		for (it = 0; it < 200 && hi - lo > 1e-15 * (t + h); it++) {
+			double mid = 0.5 * (lo + hi);
+
+			dp45_step(y, t, x, mid, &m);
+			if (m.v > tr->speed[i])
+				lo = mid;
+			else
+				hi = mid;
+		}
+		if (hi > 0)
+			dp45_step(y, t, x, hi, &m);
+		tr->hit[i] = true;
+		tr->when[i] = t + hi;
+		tr->dist[i] = m.s;
+		if (i == EV_END)
+			tr->e_end = m.e;
+	}
+}
+
+/* Integrate from t0 to t1 (one smooth piece of Fb). Stops early at EV_END. */
+static enum bc_status integrate(const struct stop_sys *y, double t0, double t1,
+				struct stop_state *x, struct stop_track *tr)
+{
+	double t = t0, h = fmin(t1 - t0, 0.01);
+	int steps = 0;
+
+	while (t < t1 && !tr->hit[EV_END]) {
+		struct stop_state xn;
+		double err;
+
+		if (t + h > t1)
+			h = t1 - t;
+		err = dp45_step(y, t, x, h, &xn);
+		if (err > STOP_RTOL && h > 1e-12 * (t1 - t0)) {
+			h *= fmax(0.1, 0.9 * pow(STOP_RTOL / err, 0.2));
+			continue;
+		}
+		find_crossings(y, t, x, h, &xn, tr);
+		*x = xn;
+		t += h;
+		h *= err > 0 ? fmin(5.0, 0.9 * pow(STOP_RTOL / err, 0.2)) : 5.0;
+		if (++steps > STOP_MAX_STEPS)
+			return BC_ENOSTOP;
+	}
+	return BC_OK;
+}
+
+/* Constant retarding force F0 + C v^2 from va down to vb (SPEC 4.7 closed forms). */
+static enum bc_status const_phase(double M, double F0, double C, double va, double vb, double *s, double *t)
+{
+	if (vb >= va) {
+		*s = *t = 0;
+		return BC_OK;
+	}
+	if (C > 0) {
+		if (F0 > 0) {
+			double k = sqrt(C / F0);
+
+			*s = M / (2 * C) * log1p(C * (va * va - vb * vb) / (F0 + C * vb * vb));
+			*t = M / sqrt(C * F0) * (atan(va * k) - atan(vb * k));
+			return BC_OK;
+		}
+		if (!(F0 < 0) && !(F0 > 0) && vb > 0) {
+			*s = M / C * log(va / vb);
+			*t = M / C * (1 / vb - 1 / va);
+			return BC_OK;
+		}
+		if (F0 < 0) {
+			double vt = sqrt(-F0 / C);
+
+			if (vb <= vt)
+				return BC_ENOSTOP;
+			*s = M / (2 * C) * log((C * va * va + F0) / (C * vb * vb + F0));
+			*t = M / (2 * sqrt(-C * F0)) * log((va - vt) * (vb + vt) / ((va + vt) * (vb - vt)));
+			return BC_OK;
+		}
+		return BC_ENOSTOP;
+	}
+	if (!(F0 > 0))
+		return BC_ENOSTOP;
+	*s = M * (va * va - vb * vb) / (2 * F0);
+	*t = M * (va - vb) / F0;
+	return BC_OK;
+}
+
+static void sort_times(double *t, int n)
+{
+	int i, j;
+
+	for (i = 1; i < n; i++)
+		for (j = i; j > 0 && t[j - 1] > t[j]; j--) {
+			double x = t[j];
+
+			t[j] = t[j - 1];
+			t[j - 1] = x;
+		}
+}
+
+enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
+		       const struct bc_stop_in *in, struct bc_stop_out *out)
+{
+	struct stop_sys y;
+	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0 };
+	struct stop_state x = { 0, 0, 0 };
+	double w = bc_load_weight(ld), theta = atan(in->grade);
+	double kinks[5], t_full = 0, approx_delay = 0, t_first = BC_INF;
+	double v0 = in->v0_mps, v1 = in->v1_mps;
+	int i, nk = 0;
+	enum bc_status st;
+
+	if (!(v0 >= 0) || !(v1 >= 0) || v1 > v0 || !isfinite(v0) || !(in->brake_force_n >= 0) ||
+	    !isfinite(in->brake_force_n) || !isfinite(in->grade) || !(in->front_share >= 0) ||
+	    !(in->front_share <= 1) || !(v->rotating_mass_factor >= 1))
+		return BC_EINVAL;
+	y.M = v->rotating_mass_factor * ld->mass_kg;
+	y.R = (in->rolling ? v->rolling_resistance * w * cos(theta) : 0.0) + w * sin(theta);
+	y.C = in->aero ? v->drag_c_kg_per_m : 0.0;
+	y.fb = in->brake_force_n;
+	y.share[BC_FRONT] = in->front_share;
+	y.share[BC_REAR] = 1 - in->front_share;
+	kinks[nk++] = 0;
+	for (i = 0; i < BC_NAXLES; i++) {
+		y.resp[i] = in->resp[i];
+		if (!(y.resp[i].clearance_s >= 0) || !(y.resp[i].rise_s >= 0) ||
+		    !isfinite(y.resp[i].clearance_s + y.resp[i].rise_s))
+			return BC_EINVAL;
+		kinks[nk++] = y.resp[i].clearance_s;
+		kinks[nk++] = y.resp[i].clearance_s + y.resp[i].rise_s;
+		t_full = fmax(t_full, y.resp[i].clearance_s + y.resp[i].rise_s);
+		approx_delay += y.share[i] * (y.resp[i].clearance_s + y.resp[i].rise_s / 2);
+		if (y.share[i] > 0)
+			t_first = fmin(t_first, y.resp[i].clearance_s);
+	}
+	if (!isfinite(t_first))
+		t_first = 0;
+	sort_times(kinks, nk);
+
+	out->brake_force_n = y.fb;
+	out->mass_eff_kg = y.M;
+	out->deceleration_mps2 = y.fb / y.M;
+	out->z = out->deceleration_mps2 / BC_G0;
+	out->f0_n = y.fb + y.R;
+	out->terminal_speed_mps = (y.C > 0 && out->f0_n < 0) ? sqrt(-out->f0_n / y.C) : BC_NAN;
+	out->approx_distance_m = out->f0_n > 0 ? v0 * approx_delay + v0 * v0 * y.M / (2 * out->f0_n) : BC_NAN;
+
+	tr.speed[EV_END] = v1;
+	tr.speed[EV_B] = 0.8 * v0;
+	tr.speed[EV_E] = 0.1 * v0;
+	x.v = v0;
+	if (v0 <= v1) {
+		for (i = 0; i < EV_N; i++)
+			tr.hit[i] = tr.speed[i] >= v0;
+	}
+	for (i = 0; i + 1 < nk && !(v0 <= v1); i++) {
+		if (kinks[i + 1] > kinks[i]) {
+			st = integrate(&y, kinks[i], kinks[i + 1], &x, &tr);
+			if (st != BC_OK)
+				return st;
+		}
+		if (tr.hit[EV_END])
+			break;
+	}
+	if (tr.hit[EV_END]) {
+		out->response_time_s = tr.when[EV_END];
+		out->response_distance_m = tr.dist[EV_END];
+		out->braking_time_s = out->braking_distance_m = 0;
+		out->time_s = tr.when[EV_END];
+		out->distance_m = tr.dist[EV_END];
+		out->brake_energy_j = tr.e_end;
+	} else {
+		double sb, tb;
+
+		out->response_time_s = t_full;
+		out->response_distance_m = x.s;
+		st = const_phase(y.M, out->f0_n, y.C, x.v, v1, &sb, &tb);
+		if (st != BC_OK)
+			return st;
+		out->braking_distance_m = sb;
+		out->braking_time_s = tb;
+		out->distance_m = x.s + sb;
+		out->time_s = t_full + tb;
+		out->brake_energy_j = x.e + y.fb * sb;
+		for (i = EV_B; i < EV_N; i++) {
+			if (!tr.hit[i] && tr.speed[i] >= v1) {
+				if (const_phase(y.M, out->f0_n, y.C, x.v, tr.speed[i], &sb, &tb) == BC_OK) {
+					tr.hit[i] = true;
+					tr.dist[i] = x.s + sb;
+				}
+			}
+		}
+	}
+	out->kinetic_energy_j = 0.5 * y.M * (v0 * v0 - v1 * v1);
+	out->power_initial_w = y.fb * v0;
+	out->power_mean_w = out->time_s > t_first ? out->brake_energy_j / (out->time_s - t_first) : BC_NAN;
+	/* ECE R13 / ISO 611: (vb^2 - ve^2) / (2 (se - sb)) with vb = 0.8 v0, ve = 0.1 v0. */
+	if (v0 > 0 && tr.hit[EV_B] && tr.hit[EV_E] && tr.dist[EV_E] > tr.dist[EV_B])
+		out->mfdd_mps2 = (tr.speed[EV_B] * tr.speed[EV_B] - tr.speed[EV_E] * tr.speed[EV_E]) /
+				 (2 * (tr.dist[EV_E] - tr.dist[EV_B]));
+	else
+		out->mfdd_mps2 = BC_NAN;
+	return BC_OK;
+}

@@ -1,0 +1,116 @@
+/* Geometry, brake components, valve and pressure-to-force (SPEC 4.1, 4.2, 4.5). */
+#include <math.h>
+
+#include "bc_core.h"
+
+const char *bc_status_str(enum bc_status s)
+{
+	switch (s) {
+	case BC_OK: return "ok";
+	case BC_EINVAL: return "value out of range";
+	case BC_ENOSTOP: return "the vehicle cannot reach that speed";
+	case BC_ELIFTOFF: return "the rear axle lifts off (z >= a/h)";
+	case BC_ENOROOT: return "no solution";
+	case BC_EOPT: return "optimizer failed";
+	}
+	return "unknown status";
+}
+
+double bc_load_weight(const struct bc_load *ld)
+{
+	return ld->mass_kg * BC_G0;
+}
+
+enum bc_status bc_load_resolve(struct bc_load *ld, double wheelbase_m)
+{
+	double w = bc_load_weight(ld);
+
+	if (!(w > 0) || !(wheelbase_m > 0) || !(ld->h_m > 0) || !(ld->front_static_n > 0) ||
+	    !(ld->front_static_n < w))
+		return BC_EINVAL;
+	ld->rear_static_n = w - ld->front_static_n;
+	ld->b_m = ld->front_static_n * wheelbase_m / w; /* Wfs = W b / L */
+	ld->a_m = wheelbase_m - ld->b_m;
+	return BC_OK;
+}
+
+double bc_disc_brake_factor(double pad_mu)
+{
+	return 2.0 * pad_mu;
+}
+
+double bc_piston_area(int pistons, double diameter_m)
+{
+	return pistons * BC_PI * diameter_m * diameter_m / 4.0;
+}
+
+/* Gillespie (3-16): shoe drag / actuation force, leading mu e/(m - mu n),
+ * trailing mu e/(m + mu n). */
+enum bc_status bc_drum_brake_factor(const struct bc_shoes *s, double *cstar)
+{
+	double mu = s->lining_mu;
+	double lead_den = s->m_m - mu * s->n_m;
+	double lead, trail;
+
+	if (!(mu > 0) || !(s->e_m > 0) || !(s->m_m > 0) || !(s->n_m >= 0))
+		return BC_EINVAL;
+	trail = mu * s->e_m / (s->m_m + mu * s->n_m);
+	lead = lead_den > 0 ? mu * s->e_m / lead_den : BC_INF;
+	switch (s->layout) {
+	case BC_SHOES_LEADING_TRAILING: *cstar = lead + trail; break;
+	case BC_SHOES_TWO_LEADING: *cstar = 2.0 * lead; break;
+	case BC_SHOES_TWO_TRAILING: *cstar = 2.0 * trail; break;
+	}
+	if (s->layout != BC_SHOES_TWO_TRAILING && !(lead_den > 0))
+		return BC_EINVAL; /* m <= mu n: the leading shoe self-locks */
+	return BC_OK;
+}
+
+enum bc_status bc_axle_resolve(struct bc_axle *ax)
+{
+	double area, cstar = ax->brake_factor;
+	enum bc_status st;
+
+	if (ax->type == BC_BRAKE_GAIN || ax->type == BC_BRAKE_SCAM)
+		return ax->gain_m3 >= 0 && isfinite(ax->gain_m3) ? BC_OK : BC_EINVAL;
+	area = bc_piston_area(ax->pistons, ax->piston_diameter_m);
+	if (isnan(cstar)) {
+		if (ax->type == BC_BRAKE_DISC) {
+			cstar = bc_disc_brake_factor(ax->pad_friction);
+		} else {
+			st = bc_drum_brake_factor(&ax->shoes, &cstar);
+			if (st != BC_OK)
+				return st;
+		}
+	}
+	ax->brake_factor = cstar;
+	ax->gain_m3 = cstar * area * ax->effective_radius_m;
+	return isfinite(ax->gain_m3) && ax->gain_m3 >= 0 ? BC_OK : BC_EINVAL;
+}
+
+/* Gillespie (3-32): Pr = Pa below the knee, knee + slope (Pa - knee) above. */
+double bc_valve_rear_pressure(const struct bc_valve *v, double pa)
+{
+	if (!v->present || pa <= v->knee_pa)
+		return pa;
+	return v->knee_pa + v->slope * (pa - v->knee_pa);
+}
+
+double bc_axle_force_per_pa(const struct bc_axle *ax)
+{
+	return ax->count * ax->gain_m3 / ax->tire_radius_m;
+}
+
+/* Gillespie (3-31): F = n G (P - P_pushout) / r. */
+double bc_axle_force(const struct bc_axle *ax, double p_pa)
+{
+	double p = p_pa - ax->pushout_pa;
+
+	return p > 0 ? bc_axle_force_per_pa(ax) * p : 0.0;
+}
+
+void bc_forces_at_pressure(const struct bc_vehicle *v, double pa, double *ff, double *fr)
+{
+	*ff = bc_axle_force(&v->axle[BC_FRONT], pa);
+	*fr = bc_axle_force(&v->axle[BC_REAR], bc_valve_rear_pressure(&v->valve, pa));
+}

@@ -1,0 +1,460 @@
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bc_core.h"
+#include "output.h"
+
+#define IN_M 0.0254
+#define FT_M 0.3048
+#define LBF_N (0.45359237 * BC_G0)
+#define PSI_PA (LBF_N / (IN_M * IN_M))
+
+static const struct {
+	const char *si;
+	double si_f;
+	const char *us;
+	double us_f;
+} qty_units[BC_Q_NQTY] = {
+	[BC_Q_NONE] = { "", 1, "", 1 },
+	[BC_Q_COUNT] = { "", 1, "", 1 },
+	[BC_Q_Z] = { "g", 1, "g", 1 },
+	[BC_Q_PERCENT] = { "%", 0.01, "%", 0.01 },
+	[BC_Q_LENGTH] = { "m", 1, "ft", FT_M },
+	[BC_Q_SHORT] = { "mm", 1e-3, "in", IN_M },
+	[BC_Q_MASS] = { "kg", 1, "lbm", 0.45359237 },
+	[BC_Q_FORCE] = { "N", 1, "lbf", LBF_N },
+	[BC_Q_PRESSURE] = { "kPa", 1e3, "psi", PSI_PA },
+	[BC_Q_SPEED] = { "km/h", 1 / 3.6, "mph", 1609.344 / 3600 },
+	[BC_Q_ACCEL] = { "m/s^2", 1, "ft/s^2", FT_M },
+	[BC_Q_TIME] = { "s", 1, "s", 1 },
+	[BC_Q_ENERGY] = { "kJ", 1e3, "ft*lbf", FT_M * LBF_N },
+	[BC_Q_POWER] = { "kW", 1e3, "hp", 550 * FT_M * LBF_N },
+	[BC_Q_GAIN] = { "N*m/MPa", 1e-6, "in*lbf/psi", IN_M * LBF_N / PSI_PA },
+	[BC_Q_DRAG] = { "kg/m", 1, "lbf*s^2/ft^2", LBF_N / (FT_M * FT_M) },
+	[BC_Q_VOLUME] = { "cm^3", 1e-6, "in^3", IN_M * IN_M * IN_M },
+	[BC_Q_PRESS_PER_FORCE] = { "kPa/N", 1e3, "psi/lbf", PSI_PA / LBF_N },
+	[BC_Q_ACCEL_PER_FORCE] = { "m/s^2/N", 1, "ft/s^2/lbf", FT_M / LBF_N },
+	[BC_Q_TORQUE] = { "N*m", 1, "lbf*ft", LBF_N * FT_M },
+};
+
+const char *bc_qty_unit(enum bc_qty q, enum bc_units u, double *si_per_unit)
+{
+	if (u == BC_UNITS_US) {
+		*si_per_unit = qty_units[q].us_f;
+		return qty_units[q].us;
+	}
+	*si_per_unit = qty_units[q].si_f;
+	return qty_units[q].si;
+}
+
+void bc_fmt_double(char *buf, size_t len, double x)
+{
+	int p;
+
+	for (p = 15; p <= 17; p++) {
+		snprintf(buf, len, "%.*g", p, x);
+		if (strtod(buf, NULL) >= x && strtod(buf, NULL) <= x)
+			return;
+	}
+}
+
+void bc_doc_init(struct bc_doc *d)
+{
+	memset(d, 0, sizeof *d);
+	d->root.t = BC_O_OBJ;
+}
+
+static void node_free(struct bc_onode *n)
+{
+	while (n) {
+		struct bc_onode *next = n->next;
+
+		node_free(n->child);
+		free(n->key);
+		free(n->str);
+		free(n);
+		n = next;
+	}
+}
+
+void bc_doc_free(struct bc_doc *d)
+{
+	node_free(d->root.child);
+	bc_doc_init(d);
+}
+
+static char *dup_s(const char *s)
+{
+	size_t n = strlen(s) + 1;
+	char *p = malloc(n);
+
+	if (p)
+		memcpy(p, s, n);
+	return p;
+}
+
+static struct bc_onode *add(struct bc_doc *d, struct bc_onode *parent, enum bc_otype t,
+			    const char *key, const char *label)
+{
+	struct bc_onode *n;
+
+	if (!parent || d->oom)
+		return NULL;
+	n = calloc(1, sizeof *n);
+	if (!n || (key && !(n->key = dup_s(key)))) {
+		free(n);
+		d->oom = true;
+		return NULL;
+	}
+	n->t = t;
+	n->label = label ? label : key;
+	n->num = BC_NAN;
+	if (parent->last)
+		parent->last->next = n;
+	else
+		parent->child = n;
+	parent->last = n;
+	return n;
+}
+
+void bc_out_num(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label,
+		enum bc_qty q, int prec, double si_value)
+{
+	struct bc_onode *n = add(d, obj, BC_O_NUM, key, label);
+
+	if (n) {
+		n->q = q;
+		n->prec = prec;
+		n->num = si_value;
+	}
+}
+
+void bc_out_str(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label, const char *s)
+{
+	struct bc_onode *n = add(d, obj, BC_O_STR, key, label);
+
+	if (n && s && !(n->str = dup_s(s)))
+		d->oom = true;
+}
+
+void bc_out_bool(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label, bool b)
+{
+	struct bc_onode *n = add(d, obj, BC_O_BOOL, key, label);
+
+	if (n)
+		n->b = b;
+}
+
+struct bc_onode *bc_out_obj(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label)
+{
+	return add(d, obj, BC_O_OBJ, key, label);
+}
+
+struct bc_onode *bc_out_arr(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label)
+{
+	return add(d, obj, BC_O_ARR, key, label);
+}
+
+struct bc_onode *bc_out_row(struct bc_doc *d, struct bc_onode *arr)
+{
+	return add(d, arr, BC_O_OBJ, NULL, NULL);
+}
+
+/* ---- JSON ---- */
+
+static void json_str(FILE *f, const char *s)
+{
+	const unsigned char *p = (const unsigned char *)(s ? s : "");
+
+	fputc('"', f);
+	for (; *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fprintf(f, "\\%c", *p);
+		else if (*p == '\n')
+			fputs("\\n", f);
+		else if (*p == '\t')
+			fputs("\\t", f);
+		else if (*p < 0x20 || *p == 0x7f)
+			fprintf(f, "\\u%04x", *p);
+		else
+			fputc(*p, f);
+	}
+	fputc('"', f);
+}
+
+static void json_num(FILE *f, double x)
+{
+	char buf[40];
+
+	if (!isfinite(x)) {
+		fputs("null", f);
+		return;
+	}
+	bc_fmt_double(buf, sizeof buf, x);
+	fputs(buf, f);
+}
+
+static void json_node(FILE *f, const struct bc_onode *n, int ind)
+{
+	const struct bc_onode *c;
+
+	switch (n->t) {
+	case BC_O_NUM: json_num(f, n->num); break;
+	case BC_O_STR: if (n->str) json_str(f, n->str); else fputs("null", f); break;
+	case BC_O_BOOL: fputs(n->b ? "true" : "false", f); break;
+	case BC_O_OBJ:
+	case BC_O_ARR:
+		fputc(n->t == BC_O_OBJ ? '{' : '[', f);
+		for (c = n->child; c; c = c->next) {
+			fprintf(f, "\n%*s", ind + 2, "");
+			if (n->t == BC_O_OBJ) {
+				json_str(f, c->key);
+				fputs(": ", f);
+			}
+			json_node(f, c, ind + 2);
+			if (c->next)
+				fputc(',', f);
+		}
+		if (n->child)
+			fprintf(f, "\n%*s", ind, "");
+		fputc(n->t == BC_O_OBJ ? '}' : ']', f);
+		break;
+	}
+}
+
+/* ---- table and CSV ---- */
+
+static void cell_text(char *buf, size_t len, const struct bc_onode *n, enum bc_units u, bool exact)
+{
+	double per;
+
+	switch (n->t) {
+	case BC_O_NUM:
+		if (!isfinite(n->num)) {
+			snprintf(buf, len, "%s", exact ? "" : "-");
+		} else {
+			bc_qty_unit(n->q, u, &per);
+			if (exact)
+				bc_fmt_double(buf, len, n->num / per);
+			else
+				snprintf(buf, len, "%.*f", n->prec, n->num / per);
+		}
+		break;
+	case BC_O_STR: snprintf(buf, len, "%s", n->str ? n->str : (exact ? "" : "-")); break;
+	case BC_O_BOOL: snprintf(buf, len, "%s", n->b ? (exact ? "true" : "yes") : (exact ? "false" : "no")); break;
+	default: snprintf(buf, len, "%s", "");
+	}
+}
+
+static const char *unit_of(const struct bc_onode *n, enum bc_units u)
+{
+	double per;
+
+	return n->t == BC_O_NUM ? bc_qty_unit(n->q, u, &per) : "";
+}
+
+#define CELL 96
+
+static void table_rows(FILE *f, const struct bc_onode *arr, enum bc_units u, int ind)
+{
+	const struct bc_onode *first = arr->child, *r, *c;
+	size_t ncol = 0, i;
+	size_t w[64];
+
+	if (!first)
+		return;
+	for (c = first->child; c && ncol < 64; c = c->next)
+		w[ncol++] = 0;
+	for (i = 0, c = first->child; i < ncol; i++, c = c->next) {
+		size_t lu = strlen(unit_of(c, u)) + 2;
+
+		w[i] = strlen(c->label);
+		if (lu > 2 && lu > w[i])
+			w[i] = lu;
+	}
+	for (r = first; r; r = r->next)
+		for (i = 0, c = r->child; c && i < ncol; i++, c = c->next) {
+			char buf[CELL];
+
+			cell_text(buf, sizeof buf, c, u, false);
+			if (strlen(buf) > w[i])
+				w[i] = strlen(buf);
+		}
+	fprintf(f, "%*s", ind, "");
+	for (i = 0, c = first->child; i < ncol; i++, c = c->next)
+		fprintf(f, "%s%*s", i ? "  " : "", (int)w[i], c->label);
+	fprintf(f, "\n%*s", ind, "");
+	for (i = 0, c = first->child; i < ncol; i++, c = c->next) {
+		char ub[64];
+		const char *us = unit_of(c, u);
+
+		snprintf(ub, sizeof ub, *us ? "[%s]" : "", us);
+		fprintf(f, "%s%*s", i ? "  " : "", (int)w[i], ub);
+	}
+	fputc('\n', f);
+	for (r = first; r; r = r->next) {
+		fprintf(f, "%*s", ind, "");
+		for (i = 0, c = r->child; c && i < ncol; i++, c = c->next) {
+			char buf[CELL];
+
+			cell_text(buf, sizeof buf, c, u, false);
+			fprintf(f, "%s%*s", i ? "  " : "", (int)w[i], buf);
+		}
+		fputc('\n', f);
+	}
+}
+
+static void table_obj(FILE *f, const struct bc_onode *obj, enum bc_units u, int ind)
+{
+	const struct bc_onode *c;
+	size_t lw = 0;
+
+	for (c = obj->child; c; c = c->next)
+		if (c->t != BC_O_OBJ && c->t != BC_O_ARR && strlen(c->label) > lw)
+			lw = strlen(c->label);
+	/* Scalars first, then the nested objects and tables. */
+	for (c = obj->child; c; c = c->next) {
+		char buf[CELL];
+
+		if (c->t == BC_O_OBJ || c->t == BC_O_ARR)
+			continue;
+		{
+			const char *us = unit_of(c, u);
+
+			cell_text(buf, sizeof buf, c, u, false);
+			fprintf(f, "%*s%-*s  %s%s%s\n", ind, "", (int)lw, c->label, buf,
+				*us && isfinite(c->num) ? " " : "", isfinite(c->num) ? us : "");
+		}
+	}
+	for (c = obj->child; c; c = c->next) {
+		if (c->t == BC_O_OBJ) {
+			fprintf(f, "\n%*s%s\n", ind, "", c->label);
+			table_obj(f, c, u, ind + 2);
+		} else if (c->t == BC_O_ARR) {
+			fprintf(f, "\n%*s%s\n", ind, "", c->label);
+			if (c->child && c->child->t == BC_O_OBJ)
+				table_rows(f, c, u, ind + 2);
+		}
+	}
+}
+
+static void csv_field(FILE *f, const char *s)
+{
+	if (strpbrk(s, ",\"\r\n")) {
+		fputc('"', f);
+		for (; *s; s++) {
+			if (*s == '"')
+				fputc('"', f);
+			fputc(*s, f);
+		}
+		fputc('"', f);
+	} else {
+		fputs(s, f);
+	}
+}
+
+static void csv_head(FILE *f, const struct bc_onode *c, enum bc_units u, const char *prefix)
+{
+	char h[256];
+	const char *us = unit_of(c, u);
+
+	if (*us)
+		snprintf(h, sizeof h, "%s%s [%s]", prefix, c->key, us);
+	else
+		snprintf(h, sizeof h, "%s%s", prefix, c->key);
+	csv_field(f, h);
+}
+
+static void csv_table(FILE *f, const struct bc_onode *arr, enum bc_units u)
+{
+	const struct bc_onode *r, *c;
+
+	if (!arr->child || arr->child->t != BC_O_OBJ)
+		return;
+	for (c = arr->child->child; c; c = c->next) {
+		csv_head(f, c, u, "");
+		fputs(c->next ? "," : "\r\n", f);
+	}
+	for (r = arr->child; r; r = r->next)
+		for (c = r->child; c; c = c->next) {
+			char buf[CELL];
+
+			cell_text(buf, sizeof buf, c, u, true);
+			csv_field(f, buf);
+			fputs(c->next ? "," : "\r\n", f);
+		}
+}
+
+static int csv_tables(FILE *f, const struct bc_onode *obj, enum bc_units u, int done)
+{
+	const struct bc_onode *c;
+
+	for (c = obj->child; c; c = c->next) {
+		if (c->t == BC_O_ARR && c->child && c->child->t == BC_O_OBJ) {
+			if (done++)
+				fputs("\r\n", f);
+			csv_table(f, c, u);
+		} else if (c->t == BC_O_OBJ) {
+			done = csv_tables(f, c, u, done);
+		}
+	}
+	return done;
+}
+
+/* A command without a row table: its scalars as one row, nested keys dotted. */
+static void csv_scalars(FILE *f, const struct bc_onode *obj, enum bc_units u, const char *prefix,
+			bool head, int *first)
+{
+	const struct bc_onode *c;
+	char pre[128];
+
+	for (c = obj->child; c; c = c->next) {
+		if (c->t == BC_O_ARR)
+			continue;
+		if (c->t == BC_O_OBJ) {
+			snprintf(pre, sizeof pre, "%s%s.", prefix, c->key);
+			csv_scalars(f, c, u, pre, head, first);
+			continue;
+		}
+		if (!*first)
+			fputc(',', f);
+		*first = 0;
+		if (head) {
+			csv_head(f, c, u, prefix);
+		} else {
+			char buf[CELL];
+
+			cell_text(buf, sizeof buf, c, u, true);
+			csv_field(f, buf);
+		}
+	}
+}
+
+int bc_doc_write(FILE *f, const struct bc_doc *d, enum bc_format fmt, enum bc_units u)
+{
+	int first;
+
+	if (d->oom)
+		return -1;
+	switch (fmt) {
+	case BC_FMT_JSON:
+		json_node(f, &d->root, 0);
+		fputc('\n', f);
+		break;
+	case BC_FMT_TABLE:
+		table_obj(f, &d->root, u, 0);
+		break;
+	case BC_FMT_CSV:
+		if (csv_tables(f, &d->root, u, 0) == 0) {
+			first = 1;
+			csv_scalars(f, &d->root, u, "", true, &first);
+			fputs("\r\n", f);
+			first = 1;
+			csv_scalars(f, &d->root, u, "", false, &first);
+			fputs("\r\n", f);
+		}
+		break;
+	}
+	return 0;
+}

@@ -1,0 +1,61 @@
+/* One output layer for every subcommand: a command builds a document of named
+ * values (with their quantity kind and table precision), objects and row
+ * tables; the writers render it as an aligned table, RFC 4180 CSV or JSON.
+ * Only the writers know about --units. */
+#ifndef BC_OUTPUT_H
+#define BC_OUTPUT_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+enum bc_qty {
+	BC_Q_NONE, BC_Q_COUNT, BC_Q_Z, BC_Q_PERCENT, BC_Q_LENGTH, BC_Q_SHORT, BC_Q_MASS,
+	BC_Q_FORCE, BC_Q_PRESSURE, BC_Q_SPEED, BC_Q_ACCEL, BC_Q_TIME, BC_Q_ENERGY, BC_Q_POWER,
+	BC_Q_GAIN, BC_Q_DRAG, BC_Q_VOLUME, BC_Q_PRESS_PER_FORCE, BC_Q_ACCEL_PER_FORCE,
+	BC_Q_TORQUE, BC_Q_NQTY
+};
+enum bc_units { BC_UNITS_SI, BC_UNITS_US };
+enum bc_format { BC_FMT_TABLE, BC_FMT_CSV, BC_FMT_JSON };
+
+enum bc_otype { BC_O_OBJ, BC_O_ARR, BC_O_NUM, BC_O_STR, BC_O_BOOL };
+
+struct bc_onode {
+	enum bc_otype t;
+	char *key;
+	const char *label; /* static text */
+	enum bc_qty q;
+	int prec;
+	double num;        /* NaN: null */
+	char *str;
+	bool b;
+	struct bc_onode *child, *last, *next;
+};
+
+struct bc_doc {
+	struct bc_onode root;
+	bool oom;
+};
+
+void bc_doc_init(struct bc_doc *d);
+void bc_doc_free(struct bc_doc *d);
+
+/* Builders. key is copied; label is the table heading (static). On allocation
+ * failure the document is marked and the call returns NULL / does nothing. */
+void bc_out_num(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label,
+		enum bc_qty q, int prec, double si_value);
+void bc_out_str(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label,
+		const char *s);
+void bc_out_bool(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label, bool b);
+struct bc_onode *bc_out_obj(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label);
+struct bc_onode *bc_out_arr(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label);
+struct bc_onode *bc_out_row(struct bc_doc *d, struct bc_onode *arr);
+
+/* Render. Returns 0, or -1 when the document ran out of memory. */
+int bc_doc_write(FILE *f, const struct bc_doc *d, enum bc_format fmt, enum bc_units u);
+
+/* Display unit of a quantity kind: symbol and SI value of one display unit. */
+const char *bc_qty_unit(enum bc_qty q, enum bc_units u, double *si_per_unit);
+/* Shortest "%.Ng" that reads back as the same double. */
+void bc_fmt_double(char *buf, size_t len, double x);
+
+#endif

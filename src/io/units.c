@@ -1,0 +1,329 @@
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bc_core.h"
+#include "units.h"
+
+#define D(l, m, t, a) { l, m, t, a }
+const struct bc_dim BC_DIM_NONE = D(0, 0, 0, 0), BC_DIM_LENGTH = D(1, 0, 0, 0),
+		    BC_DIM_MASS = D(0, 1, 0, 0), BC_DIM_TIME = D(0, 0, 1, 0),
+		    BC_DIM_FORCE = D(1, 1, -2, 0), BC_DIM_PRESSURE = D(-1, 1, -2, 0),
+		    BC_DIM_SPEED = D(1, 0, -1, 0), BC_DIM_ACCEL = D(1, 0, -2, 0),
+		    BC_DIM_GAIN = D(3, 0, 0, 0), BC_DIM_VOLUME = D(3, 0, 0, 0),
+		    BC_DIM_AREA = D(2, 0, 0, 0), BC_DIM_DENSITY = D(-3, 1, 0, 0),
+		    BC_DIM_DRAG = D(-1, 1, 0, 0), BC_DIM_ENERGY = D(2, 1, -2, 0),
+		    BC_DIM_POWER = D(2, 1, -3, 0), BC_DIM_ANGLE = D(0, 0, 0, 1);
+
+/* Conversion factors to SI, each from its definition. */
+#define BC_INCH_M 0.0254              /* exact */
+#define BC_FOOT_M 0.3048              /* exact */
+#define BC_LBM_KG 0.45359237          /* exact */
+#define BC_LBF_N (BC_LBM_KG * BC_G0)  /* 4.4482216152605 N */
+#define BC_MILE_M 1609.344            /* exact */
+
+struct unit_sym {
+	const char *sym;
+	struct bc_dim dim;
+	double factor;
+};
+
+static const struct unit_sym unit_table[] = {
+	{ "m", D(1, 0, 0, 0), 1.0 },
+	{ "cm", D(1, 0, 0, 0), 1e-2 },
+	{ "mm", D(1, 0, 0, 0), 1e-3 },
+	{ "km", D(1, 0, 0, 0), 1e3 },
+	{ "in", D(1, 0, 0, 0), BC_INCH_M },
+	{ "ft", D(1, 0, 0, 0), BC_FOOT_M },
+	{ "kg", D(0, 1, 0, 0), 1.0 },
+	{ "lbm", D(0, 1, 0, 0), BC_LBM_KG },
+	{ "t", D(0, 1, 0, 0), 1e3 },
+	{ "N", D(1, 1, -2, 0), 1.0 },
+	{ "kN", D(1, 1, -2, 0), 1e3 },
+	{ "lbf", D(1, 1, -2, 0), BC_LBF_N },
+	{ "lb", D(1, 1, -2, 0), BC_LBF_N }, /* pound-force, as in US brake practice */
+	{ "s", D(0, 0, 1, 0), 1.0 },
+	{ "ms", D(0, 0, 1, 0), 1e-3 },
+	{ "min", D(0, 0, 1, 0), 60.0 },
+	{ "h", D(0, 0, 1, 0), 3600.0 },
+	{ "Pa", D(-1, 1, -2, 0), 1.0 },
+	{ "kPa", D(-1, 1, -2, 0), 1e3 },
+	{ "MPa", D(-1, 1, -2, 0), 1e6 },
+	{ "bar", D(-1, 1, -2, 0), 1e5 },
+	{ "psi", D(-1, 1, -2, 0), BC_LBF_N / (BC_INCH_M * BC_INCH_M) },
+	{ "kph", D(1, 0, -1, 0), 1e3 / 3600.0 },
+	{ "mph", D(1, 0, -1, 0), BC_MILE_M / 3600.0 },
+	{ "%", D(0, 0, 0, 0), 1e-2 },
+	{ "deg", D(0, 0, 0, 1), BC_PI / 180.0 },
+	{ "rad", D(0, 0, 0, 1), 1.0 },
+	{ "J", D(2, 1, -2, 0), 1.0 },
+	{ "kJ", D(2, 1, -2, 0), 1e3 },
+	{ "W", D(2, 1, -3, 0), 1.0 },
+	{ "kW", D(2, 1, -3, 0), 1e3 },
+	{ "hp", D(2, 1, -3, 0), 550.0 * BC_FOOT_M * BC_LBF_N }, /* 550 ft*lbf/s */
+};
+
+bool bc_dim_eq(struct bc_dim a, struct bc_dim b)
+{
+	return a.L == b.L && a.M == b.M && a.T == b.T && a.A == b.A;
+}
+
+void bc_dim_name(struct bc_dim d, char *buf, size_t len)
+{
+	static const struct {
+		const struct bc_dim *dim;
+		const char *name;
+	} names[] = {
+		{ &BC_DIM_NONE, "a plain number" }, { &BC_DIM_LENGTH, "a length" },
+		{ &BC_DIM_MASS, "a mass" },         { &BC_DIM_TIME, "a time" },
+		{ &BC_DIM_FORCE, "a force" },       { &BC_DIM_PRESSURE, "a pressure" },
+		{ &BC_DIM_SPEED, "a speed" },       { &BC_DIM_ACCEL, "an acceleration" },
+		{ &BC_DIM_GAIN, "a torque per pressure or a volume (length^3)" },
+		{ &BC_DIM_AREA, "an area" },        { &BC_DIM_DENSITY, "a density" },
+		{ &BC_DIM_DRAG, "a drag factor (force*time^2/length^2)" },
+		{ &BC_DIM_ENERGY, "an energy" },    { &BC_DIM_POWER, "a power" },
+		{ &BC_DIM_ANGLE, "an angle" },
+	};
+	size_t i;
+
+	for (i = 0; i < sizeof names / sizeof names[0]; i++)
+		if (bc_dim_eq(d, *names[i].dim)) {
+			snprintf(buf, len, "%s", names[i].name);
+			return;
+		}
+	snprintf(buf, len, "m^%d kg^%d s^%d rad^%d", d.L, d.M, d.T, d.A);
+}
+
+static int is_digit(char c)
+{
+	return c >= '0' && c <= '9';
+}
+
+static int is_unit_char(char c)
+{
+	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '%';
+}
+
+int bc_number_scan(const char *s, double *out, size_t *used)
+{
+	const char *p = s;
+	char buf[128];
+	size_t n;
+	int digits = 0;
+	double x;
+	char *end;
+
+	if (*p == '+' || *p == '-')
+		p++;
+	while (is_digit(*p)) {
+		p++;
+		digits++;
+	}
+	if (*p == '.') {
+		p++;
+		while (is_digit(*p)) {
+			p++;
+			digits++;
+		}
+	}
+	if (!digits)
+		return -1;
+	if ((*p == 'e' || *p == 'E') &&
+	    (is_digit(p[1]) || ((p[1] == '+' || p[1] == '-') && is_digit(p[2])))) {
+		p += 2;
+		while (is_digit(*p))
+			p++;
+	}
+	n = (size_t)(p - s);
+	if (n >= sizeof buf)
+		return -2;
+	memcpy(buf, s, n);
+	buf[n] = '\0';
+	errno = 0;
+	x = strtod(buf, &end);
+	if (end != buf + n)
+		return -1;
+	if (errno == ERANGE || !isfinite(x))
+		return -2;
+	*out = x + 0.0; /* -0 becomes 0 */
+	*used = n;
+	return 0;
+}
+
+static const struct unit_sym *find_unit(const char *sym, size_t len)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof unit_table / sizeof unit_table[0]; i++)
+		if (strlen(unit_table[i].sym) == len && memcmp(unit_table[i].sym, sym, len) == 0)
+			return &unit_table[i];
+	return NULL;
+}
+
+double bc_unit_factor(const char *sym, bool mass_context)
+{
+	const struct unit_sym *u;
+
+	if (strcmp(sym, "g") == 0)
+		return mass_context ? 1e-3 : BC_G0;
+	u = find_unit(sym, strlen(sym));
+	return u ? u->factor : 0.0;
+}
+
+static void dim_add(struct bc_dim *d, struct bc_dim u, int power)
+{
+	d->L = (signed char)(d->L + u.L * power);
+	d->M = (signed char)(d->M + u.M * power);
+	d->T = (signed char)(d->T + u.T * power);
+	d->A = (signed char)(d->A + u.A * power);
+}
+
+/* unit-expr = factor { ('*' | ' ' | '/') factor }, factor = symbol ['^' int] */
+static int parse_units(const char *p, bool mass_context, struct bc_dim *dim, double *factor,
+		       char *why, size_t whylen)
+{
+	static const struct unit_sym gram = { "g", D(0, 1, 0, 0), 1e-3 };
+	static const struct unit_sym gee = { "g", D(1, 0, -2, 0), BC_G0 };
+	int sign = 1, first = 1;
+
+	*dim = BC_DIM_NONE;
+	*factor = 1.0;
+	while (*p) {
+		const char *sym;
+		size_t len;
+		const struct unit_sym *u;
+		int power = 1;
+
+		if (!first) {
+			if (*p == '/') {
+				sign = -1;
+				p++;
+			} else if (*p == '*') {
+				sign = 1;
+				p++;
+			} else if (*p == ' ') {
+				sign = 1;
+			} else {
+				snprintf(why, whylen, "unexpected '%c' in unit", *p);
+				return -1;
+			}
+			while (*p == ' ')
+				p++;
+		}
+		first = 0;
+		sym = p;
+		while (is_unit_char(*p))
+			p++;
+		len = (size_t)(p - sym);
+		if (len == 0) {
+			if (*p)
+				snprintf(why, whylen, "unexpected '%c' in unit", *p);
+			else
+				snprintf(why, whylen, "unit missing after an operator");
+			return -1;
+		}
+		if (len == 1 && sym[0] == 'g')
+			u = mass_context ? &gram : &gee;
+		else
+			u = find_unit(sym, len);
+		if (!u) {
+			snprintf(why, whylen, "unknown unit '%.*s'", (int)(len > 32 ? 32 : len), sym);
+			return -1;
+		}
+		if (*p == '^') {
+			int neg = 0;
+
+			p++;
+			if (*p == '-') {
+				neg = 1;
+				p++;
+			}
+			if (!is_digit(*p) || is_digit(p[1])) {
+				snprintf(why, whylen, "exponent must be a single digit after '^'");
+				return -1;
+			}
+			power = *p++ - '0';
+			if (neg)
+				power = -power;
+		}
+		dim_add(dim, u->dim, sign * power);
+		*factor *= pow(u->factor, sign * power);
+		while (*p == ' ' && (p[1] == ' ' || p[1] == '*' || p[1] == '/'))
+			p++;
+		if (*p == ' ' && p[1] == '\0') {
+			snprintf(why, whylen, "trailing space");
+			return -1;
+		}
+	}
+	return 0;
+}
+
+int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
+		      size_t whylen)
+{
+	double x, factor;
+	size_t used;
+	struct bc_dim got;
+	const char *p;
+	bool mass_ctx = bc_dim_eq(want, BC_DIM_MASS) || (flags & BC_QF_MASS_AS_WEIGHT);
+	char wn[80], gn[80];
+	int rc;
+
+	if (!s || !*s) {
+		snprintf(why, whylen, "empty value");
+		return -1;
+	}
+	if (s[0] == ' ' || s[0] == '\t') {
+		snprintf(why, whylen, "leading space in '%.40s'", s);
+		return -1;
+	}
+	rc = bc_number_scan(s, &x, &used);
+	if (rc == -2) {
+		snprintf(why, whylen, "number out of range in '%.40s'", s);
+		return -1;
+	}
+	if (rc != 0) {
+		snprintf(why, whylen, "expected a number, got '%.40s'", s);
+		return -1;
+	}
+	p = s + used;
+	if (p[0] == 'x' || p[0] == 'X') {
+		snprintf(why, whylen, "hexadecimal numbers are not accepted: '%.40s'", s);
+		return -1;
+	}
+	while (*p == ' ')
+		p++;
+	if (*p == '\0' && p != s + used) {
+		snprintf(why, whylen, "trailing space");
+		return -1;
+	}
+	if (parse_units(p, mass_ctx, &got, &factor, why, whylen) != 0)
+		return -1;
+	x *= factor;
+	if (!bc_dim_eq(got, want)) {
+		if ((flags & BC_QF_WEIGHT_AS_MASS) && bc_dim_eq(got, BC_DIM_FORCE)) {
+			x /= BC_G0;
+		} else if ((flags & BC_QF_MASS_AS_WEIGHT) && bc_dim_eq(got, BC_DIM_MASS)) {
+			x *= BC_G0;
+		} else if ((flags & BC_QF_GRADE) && bc_dim_eq(got, BC_DIM_ANGLE)) {
+			if (!(fabs(x) < BC_PI / 2)) {
+				snprintf(why, whylen, "grade angle must lie within (-90, 90) deg");
+				return -1;
+			}
+			x = tan(x);
+		} else {
+			bc_dim_name(want, wn, sizeof wn);
+			bc_dim_name(got, gn, sizeof gn);
+			snprintf(why, whylen, "expected %s, got %s ('%.40s')", wn, gn, s);
+			return -1;
+		}
+	}
+	if (!isfinite(x)) {
+		snprintf(why, whylen, "value out of range: '%.40s'", s);
+		return -1;
+	}
+	*out = x + 0.0;
+	return 0;
+}

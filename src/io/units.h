@@ -1,0 +1,40 @@
+/* Quantities with units: `number [unit-expression]` (SPEC 1). Parsing is done
+ * at the edges only; everything inside is SI. */
+#ifndef BC_UNITS_H
+#define BC_UNITS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+/* Exponents of length, mass, time and plane angle. */
+struct bc_dim {
+	signed char L, M, T, A;
+};
+
+extern const struct bc_dim BC_DIM_NONE, BC_DIM_LENGTH, BC_DIM_MASS, BC_DIM_TIME, BC_DIM_FORCE,
+	BC_DIM_PRESSURE, BC_DIM_SPEED, BC_DIM_ACCEL, BC_DIM_GAIN, BC_DIM_VOLUME, BC_DIM_AREA,
+	BC_DIM_DENSITY, BC_DIM_DRAG, BC_DIM_ENERGY, BC_DIM_POWER, BC_DIM_ANGLE;
+
+bool bc_dim_eq(struct bc_dim a, struct bc_dim b);
+/* "a length", "a pressure", ... or the exponents when the dimension has no name. */
+void bc_dim_name(struct bc_dim d, char *buf, size_t len);
+
+enum bc_qflags {
+	BC_QF_WEIGHT_AS_MASS = 1, /* a mass key may be a weight: divided by g0 */
+	BC_QF_MASS_AS_WEIGHT = 2, /* a force (axle load) key may be a mass: times g0 */
+	BC_QF_GRADE = 4           /* dimensionless rise/run, or an angle (tan taken) */
+};
+
+/* Strict number: [+-]digits[.digits][e[+-]digits]; no space, hex, nan, inf,
+ * no overflow or underflow. The length used is returned in *used. */
+int bc_number_scan(const char *s, double *out, size_t *used);
+
+/* Parse s into SI in *out, checking its dimension against want. On error
+ * returns -1 and writes a message (without position) into why. */
+int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
+		      size_t whylen);
+
+/* Factor of one unit symbol to SI (for tests and writers); 0 when unknown. */
+double bc_unit_factor(const char *sym, bool mass_context);
+
+#endif

@@ -1,0 +1,757 @@
+/* Schema 1 vehicle files: every key, its dimension, default and range. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "units.h"
+#include "vehicle_load.h"
+
+#define NKEYS(a) (sizeof(a) / sizeof((a)[0]))
+
+static int want_type(const struct bc_ynode *n, enum bc_ytype t, const char *what, struct bc_err *e)
+{
+	if (n->type == t)
+		return 0;
+	bc_err_at(e, &n->pos, "%s: expected %s, got %s", what, bc_ytree_type_name(t),
+		  bc_ytree_type_name(n->type));
+	return -1;
+}
+
+/* Unknown keys (with a hint) and keys given twice. */
+static int check_keys(const struct bc_ynode *map, const char *ctx, const char *const *keys, size_t nk,
+		      struct bc_err *e)
+{
+	unsigned char seen[32] = { 0 };
+	const struct bc_ynode *c;
+	size_t i;
+
+	for (c = map->child; c; c = c->next) {
+		for (i = 0; i < nk; i++)
+			if (strcmp(c->key, keys[i]) == 0)
+				break;
+		if (i == nk) {
+			const char *hint = bc_did_you_mean(c->key, keys, nk);
+
+			if (hint)
+				bc_err_at(e, &c->key_pos, "unknown key '%s' in %s (did you mean '%s'?)",
+					  c->key, ctx, hint);
+			else
+				bc_err_at(e, &c->key_pos, "unknown key '%s' in %s", c->key, ctx);
+			return -1;
+		}
+		if (seen[i]) {
+			bc_err_at(e, &c->key_pos, "key '%s' given twice in %s", c->key, ctx);
+			return -1;
+		}
+		seen[i] = 1;
+	}
+	return 0;
+}
+
+static int scalar_of(const struct bc_ynode *n, struct bc_err *e)
+{
+	return want_type(n, BC_Y_SCALAR, n->key ? n->key : "value", e);
+}
+
+static int node_qty(const struct bc_ynode *n, struct bc_dim dim, unsigned flags, double *out,
+		    struct bc_err *e)
+{
+	char why[256];
+
+	if (scalar_of(n, e))
+		return -1;
+	if (bc_quantity_parse(n->value, dim, flags, out, why, sizeof why) != 0) {
+		bc_err_at(e, &n->pos, "%s: %s", n->key ? n->key : "value", why);
+		return -1;
+	}
+	return 0;
+}
+
+enum range { R_ANY, R_POS, R_NONNEG, R_UNIT_OPEN, R_UNIT_CLOSED, R_GE1, R_GT1 };
+
+static int check_range(const struct bc_ynode *n, double x, enum range r, struct bc_err *e)
+{
+	const char *need = NULL;
+
+	switch (r) {
+	case R_ANY: break;
+	case R_POS: if (!(x > 0)) need = "must be > 0"; break;
+	case R_NONNEG: if (!(x >= 0)) need = "must be >= 0"; break;
+	case R_UNIT_OPEN: if (!(x > 0 && x < 1)) need = "must lie in (0, 1)"; break;
+	case R_UNIT_CLOSED: if (!(x >= 0 && x <= 1)) need = "must lie in [0, 1]"; break;
+	case R_GE1: if (!(x >= 1)) need = "must be >= 1"; break;
+	case R_GT1: if (!(x > 1)) need = "must be > 1"; break;
+	}
+	if (!need)
+		return 0;
+	bc_err_at(e, &n->pos, "%s %s (got '%s')", n->key ? n->key : "value", need, n->value);
+	return -1;
+}
+
+/* A quantity key of a map: absent -> *out = dflt unless required. */
+static int get_qty(const struct bc_ynode *map, const char *ctx, const char *key, struct bc_dim dim,
+		   unsigned flags, enum range r, bool required, double dflt, double *out,
+		   struct bc_err *e)
+{
+	const struct bc_ynode *n = bc_ytree_get(map, key);
+
+	if (!n) {
+		if (required) {
+			bc_err_at(e, &map->pos, "%s: missing key '%s'", ctx, key);
+			return -1;
+		}
+		*out = dflt;
+		return 0;
+	}
+	if (node_qty(n, dim, flags, out, e))
+		return -1;
+	return check_range(n, *out, r, e);
+}
+
+static int get_int(const struct bc_ynode *map, const char *key, long lo, long hi, long dflt, int *out,
+		   struct bc_err *e)
+{
+	const struct bc_ynode *n = bc_ytree_get(map, key);
+	char *end;
+	long x;
+
+	if (!n) {
+		*out = (int)dflt;
+		return 0;
+	}
+	if (scalar_of(n, e))
+		return -1;
+	errno = 0;
+	x = strtol(n->value, &end, 10);
+	if (!n->value[0] || *end || errno || n->value[0] == ' ' || n->value[0] == '+') {
+		bc_err_at(e, &n->pos, "%s: expected a whole number, got '%.40s'", key, n->value);
+		return -1;
+	}
+	if (x < lo || x > hi) {
+		bc_err_at(e, &n->pos, "%s must lie in [%ld, %ld] (got %ld)", key, lo, hi, x);
+		return -1;
+	}
+	*out = (int)x;
+	return 0;
+}
+
+static int get_map(const struct bc_ynode *map, const char *key, const struct bc_ynode **out,
+		   struct bc_err *e)
+{
+	const struct bc_ynode *n = bc_ytree_get(map, key);
+
+	*out = n;
+	return n ? want_type(n, BC_Y_MAP, key, e) : 0;
+}
+
+/* ---- sections ---- */
+
+static int load_one(const struct bc_ynode *n, double L, struct bc_load *ld, struct bc_err *e)
+{
+	static const char *const keys[] = { "weight", "mass", "front", "front_fraction", "cg_height" };
+	char ctx[300];
+	const struct bc_ynode *wn = bc_ytree_get(n, "weight"), *mn = bc_ytree_get(n, "mass");
+	const struct bc_ynode *fn = bc_ytree_get(n, "front"), *ffn = bc_ytree_get(n, "front_fraction");
+	double frac;
+
+	snprintf(ctx, sizeof ctx, "loads.%s", n->key);
+	if (want_type(n, BC_Y_MAP, ctx, e) || check_keys(n, ctx, keys, NKEYS(keys), e))
+		return -1;
+	if ((wn != NULL) == (mn != NULL)) {
+		bc_err_at(e, &n->pos, "%s: give exactly one of 'weight' and 'mass'", ctx);
+		return -1;
+	}
+	if ((fn != NULL) == (ffn != NULL)) {
+		bc_err_at(e, &n->pos, "%s: give exactly one of 'front' and 'front_fraction'", ctx);
+		return -1;
+	}
+	ld->name = n->key;
+	if (wn) {
+		/* weight: a force, or a mass (times g0) */
+		if (node_qty(wn, BC_DIM_FORCE, BC_QF_MASS_AS_WEIGHT, &ld->mass_kg, e) ||
+		    check_range(wn, ld->mass_kg, R_POS, e))
+			return -1;
+		ld->mass_kg /= BC_G0;
+	} else if (node_qty(mn, BC_DIM_MASS, BC_QF_WEIGHT_AS_MASS, &ld->mass_kg, e) ||
+		   check_range(mn, ld->mass_kg, R_POS, e)) {
+		return -1;
+	}
+	if (fn) {
+		if (node_qty(fn, BC_DIM_FORCE, BC_QF_MASS_AS_WEIGHT, &ld->front_static_n, e) ||
+		    check_range(fn, ld->front_static_n, R_POS, e))
+			return -1;
+		if (!(ld->front_static_n < ld->mass_kg * BC_G0)) {
+			bc_err_at(e, &fn->pos, "front: static front load must be less than the total");
+			return -1;
+		}
+	} else {
+		if (node_qty(ffn, BC_DIM_NONE, 0, &frac, e) || check_range(ffn, frac, R_UNIT_OPEN, e))
+			return -1;
+		ld->front_static_n = frac * ld->mass_kg * BC_G0;
+	}
+	if (get_qty(n, ctx, "cg_height", BC_DIM_LENGTH, 0, R_POS, true, 0, &ld->h_m, e))
+		return -1;
+	if (bc_load_resolve(ld, L) != BC_OK) {
+		bc_err_at(e, &n->pos, "%s: inconsistent load condition", ctx);
+		return -1;
+	}
+	return 0;
+}
+
+static int load_loads(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	const struct bc_ynode *m = bc_ytree_get(root, "loads"), *c, *o;
+	size_t n, i = 0;
+
+	if (!m) {
+		bc_err_at(e, &root->pos, "missing key 'loads'");
+		return -1;
+	}
+	if (want_type(m, BC_Y_MAP, "loads", e))
+		return -1;
+	n = bc_ytree_count(m);
+	if (n == 0) {
+		bc_err_at(e, &m->pos, "loads: at least one load condition is needed");
+		return -1;
+	}
+	if (n > BC_MAX_LOADS) {
+		bc_err_at(e, &m->pos, "loads: too many load conditions (at most %d)", BC_MAX_LOADS);
+		return -1;
+	}
+	d->loads = calloc(n, sizeof *d->loads);
+	if (!d->loads) {
+		bc_err_at(e, &m->pos, "out of memory");
+		return -1;
+	}
+	for (c = m->child; c; c = c->next) {
+		for (o = m->child; o != c; o = o->next)
+			if (strcmp(o->key, c->key) == 0) {
+				bc_err_at(e, &c->key_pos, "load condition '%s' given twice", c->key);
+				return -1;
+			}
+		if (load_one(c, d->v.wheelbase_m, &d->loads[i++], e))
+			return -1;
+	}
+	d->v.loads = d->loads;
+	d->v.nloads = n;
+	return 0;
+}
+
+/* tire_radius: one value, or {front, rear}. */
+static int load_tire(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "front", "rear" };
+	const struct bc_ynode *n = bc_ytree_get(root, "tire_radius");
+	double r;
+
+	if (!n) {
+		bc_err_at(e, &root->pos, "missing key 'tire_radius'");
+		return -1;
+	}
+	if (n->type == BC_Y_MAP) {
+		if (check_keys(n, "tire_radius", keys, 2, e) ||
+		    get_qty(n, "tire_radius", "front", BC_DIM_LENGTH, 0, R_POS, true, 0,
+			    &d->v.axle[BC_FRONT].tire_radius_m, e) ||
+		    get_qty(n, "tire_radius", "rear", BC_DIM_LENGTH, 0, R_POS, true, 0,
+			    &d->v.axle[BC_REAR].tire_radius_m, e))
+			return -1;
+		return 0;
+	}
+	if (node_qty(n, BC_DIM_LENGTH, 0, &r, e) || check_range(n, r, R_POS, e))
+		return -1;
+	d->v.axle[BC_FRONT].tire_radius_m = d->v.axle[BC_REAR].tire_radius_m = r;
+	return 0;
+}
+
+static int load_response_pair(const struct bc_ynode *n, const char *ctx, struct bc_response *r,
+			      struct bc_err *e)
+{
+	static const char *const keys[] = { "clearance_time", "rise_time" };
+
+	if (want_type(n, BC_Y_MAP, ctx, e) || check_keys(n, ctx, keys, NKEYS(keys), e))
+		return -1;
+	return get_qty(n, ctx, "clearance_time", BC_DIM_TIME, 0, R_NONNEG, false, 0, &r->clearance_s, e) ||
+	       get_qty(n, ctx, "rise_time", BC_DIM_TIME, 0, R_NONNEG, false, 0, &r->rise_s, e);
+}
+
+static int load_response(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	const struct bc_ynode *n, *f, *r;
+
+	if (get_map(root, "response", &n, e))
+		return -1;
+	if (!n)
+		return 0;
+	f = bc_ytree_get(n, "front");
+	r = bc_ytree_get(n, "rear");
+	if (f || r) {
+		static const char *const keys[] = { "front", "rear" };
+
+		if (check_keys(n, "response", keys, 2, e))
+			return -1;
+		if (!f || !r) {
+			bc_err_at(e, &n->pos, "response: per-axle response needs both 'front' and 'rear'");
+			return -1;
+		}
+		d->v.per_axle_response = true;
+		return load_response_pair(f, "response.front", &d->v.axle[BC_FRONT].response, e) ||
+		       load_response_pair(r, "response.rear", &d->v.axle[BC_REAR].response, e);
+	}
+	if (load_response_pair(n, "response", &d->v.axle[BC_FRONT].response, e))
+		return -1;
+	d->v.axle[BC_REAR].response = d->v.axle[BC_FRONT].response;
+	return 0;
+}
+
+static int load_shoes(const struct bc_ynode *ax, const char *ctx, struct bc_axle *a, struct bc_err *e)
+{
+	static const char *const drum_keys[] = { "layout", "actuation_arm", "normal_arm", "friction_arm",
+						 "lining_friction" };
+	/* Seed 002 eq 1-10 geometry: parsed and checked; the S-cam torque model
+	 * itself is the heavy-vehicle issue's. */
+	static const char *const scam_keys[] = {
+		"lining_width", "groove_width", "drum_radius", "theta1", "theta2", "psi1", "psi2",
+		"psi3", "psi4", "leading_normal_arm", "trailing_normal_arm", "leading_friction_arm",
+		"trailing_friction_arm", "pivot_distance", "chamber_diameter", "lever_arm",
+		"cam_base_diameter", "cam_roller_friction", "cam_roller_arm", "lining_friction",
+		"efficiency" };
+	static const struct bc_dim *const scam_dims[] = {
+		&BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_ANGLE, &BC_DIM_ANGLE,
+		&BC_DIM_ANGLE, &BC_DIM_ANGLE, &BC_DIM_ANGLE, &BC_DIM_ANGLE, &BC_DIM_LENGTH,
+		&BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_LENGTH,
+		&BC_DIM_LENGTH, &BC_DIM_LENGTH, &BC_DIM_NONE, &BC_DIM_LENGTH, &BC_DIM_NONE,
+		&BC_DIM_NONE };
+	const struct bc_ynode *s, *lay, *c;
+	char sctx[64];
+	size_t i;
+	double x;
+
+	if (get_map(ax, "shoes", &s, e))
+		return -1;
+	if (!s)
+		return 0;
+	snprintf(sctx, sizeof sctx, "%s.shoes", ctx);
+	if (a->type == BC_BRAKE_SCAM) {
+		if (check_keys(s, sctx, scam_keys, NKEYS(scam_keys), e))
+			return -1;
+		for (c = s->child; c; c = c->next) {
+			for (i = 0; strcmp(c->key, scam_keys[i]) != 0; i++)
+				;
+			if (node_qty(c, *scam_dims[i], 0, &x, e) ||
+			    check_range(c, x, bc_dim_eq(*scam_dims[i], BC_DIM_ANGLE) ? R_ANY : R_NONNEG, e))
+				return -1;
+		}
+		return 0;
+	}
+	if (a->type != BC_BRAKE_DRUM) {
+		bc_err_at(e, &s->pos, "%s: shoes belong to 'type: drum' or 's-cam-drum'", sctx);
+		return -1;
+	}
+	if (check_keys(s, sctx, drum_keys, NKEYS(drum_keys), e))
+		return -1;
+	a->has_shoes = true;
+	a->shoes.layout = BC_SHOES_LEADING_TRAILING;
+	lay = bc_ytree_get(s, "layout");
+	if (lay) {
+		if (scalar_of(lay, e))
+			return -1;
+		if (strcmp(lay->value, "leading-trailing") == 0)
+			a->shoes.layout = BC_SHOES_LEADING_TRAILING;
+		else if (strcmp(lay->value, "two-leading") == 0)
+			a->shoes.layout = BC_SHOES_TWO_LEADING;
+		else if (strcmp(lay->value, "two-trailing") == 0)
+			a->shoes.layout = BC_SHOES_TWO_TRAILING;
+		else {
+			bc_err_at(e, &lay->pos,
+				  "layout: expected leading-trailing, two-leading or two-trailing, got '%.40s'",
+				  lay->value);
+			return -1;
+		}
+	}
+	return get_qty(s, sctx, "actuation_arm", BC_DIM_LENGTH, 0, R_POS, true, 0, &a->shoes.e_m, e) ||
+	       get_qty(s, sctx, "normal_arm", BC_DIM_LENGTH, 0, R_POS, true, 0, &a->shoes.m_m, e) ||
+	       get_qty(s, sctx, "friction_arm", BC_DIM_LENGTH, 0, R_NONNEG, true, 0, &a->shoes.n_m, e) ||
+	       get_qty(s, sctx, "lining_friction", BC_DIM_NONE, 0, R_POS, true, 0, &a->shoes.lining_mu, e);
+}
+
+static int load_axle(const struct bc_ynode *brakes, const char *which, struct bc_axle *a,
+		     struct bc_err *e)
+{
+	static const char *const keys[] = { "count", "gain", "type", "piston_diameter", "pistons",
+					    "effective_radius", "pad_friction", "brake_factor", "shoes",
+					    "pushout_pressure" };
+	const struct bc_ynode *ax = bc_ytree_get(brakes, which), *tn, *gn;
+	char ctx[32];
+	enum bc_status st;
+
+	snprintf(ctx, sizeof ctx, "brakes.%s", which);
+	if (!ax) {
+		bc_err_at(e, &brakes->pos, "brakes: missing key '%s'", which);
+		return -1;
+	}
+	if (want_type(ax, BC_Y_MAP, ctx, e) || check_keys(ax, ctx, keys, NKEYS(keys), e) ||
+	    get_int(ax, "count", 0, 16, 2, &a->count, e) ||
+	    get_qty(ax, ctx, "pushout_pressure", BC_DIM_PRESSURE, 0, R_NONNEG, false, 0, &a->pushout_pa, e))
+		return -1;
+	tn = bc_ytree_get(ax, "type");
+	gn = bc_ytree_get(ax, "gain");
+	a->type = BC_BRAKE_GAIN;
+	a->brake_factor = BC_NAN;
+	if (tn) {
+		if (scalar_of(tn, e))
+			return -1;
+		if (strcmp(tn->value, "disc") == 0)
+			a->type = BC_BRAKE_DISC;
+		else if (strcmp(tn->value, "drum") == 0)
+			a->type = BC_BRAKE_DRUM;
+		else if (strcmp(tn->value, "s-cam-drum") == 0)
+			a->type = BC_BRAKE_SCAM;
+		else {
+			bc_err_at(e, &tn->pos, "type: expected disc, drum or s-cam-drum, got '%.40s'", tn->value);
+			return -1;
+		}
+	}
+	if (load_shoes(ax, ctx, a, e))
+		return -1;
+	if (gn) {
+		if (a->type == BC_BRAKE_DISC || a->type == BC_BRAKE_DRUM) {
+			if (bc_ytree_get(ax, "piston_diameter") || bc_ytree_get(ax, "effective_radius")) {
+				bc_err_at(e, &gn->pos, "%s: give 'gain' or the components, not both", ctx);
+				return -1;
+			}
+		}
+		if (a->type != BC_BRAKE_SCAM)
+			a->type = BC_BRAKE_GAIN;
+		if (node_qty(gn, BC_DIM_GAIN, 0, &a->gain_m3, e) || check_range(gn, a->gain_m3, R_NONNEG, e))
+			return -1;
+		return get_qty(ax, ctx, "brake_factor", BC_DIM_NONE, 0, R_POS, false, BC_NAN,
+			       &a->brake_factor, e);
+	}
+	if (a->type == BC_BRAKE_GAIN) {
+		bc_err_at(e, &ax->pos, "%s: give 'gain', or 'type: disc' or 'type: drum' with components", ctx);
+		return -1;
+	}
+	if (a->type == BC_BRAKE_SCAM) {
+		bc_err_at(e, &ax->pos,
+			  "%s: S-cam torque from shoe geometry is not implemented yet; give 'gain'", ctx);
+		return -1;
+	}
+	if (get_qty(ax, ctx, "piston_diameter", BC_DIM_LENGTH, 0, R_POS, true, 0, &a->piston_diameter_m, e) ||
+	    get_int(ax, "pistons", 1, 16, 1, &a->pistons, e) ||
+	    get_qty(ax, ctx, "effective_radius", BC_DIM_LENGTH, 0, R_POS, true, 0, &a->effective_radius_m, e) ||
+	    get_qty(ax, ctx, "brake_factor", BC_DIM_NONE, 0, R_POS, false, BC_NAN, &a->brake_factor, e))
+		return -1;
+	if (a->type == BC_BRAKE_DISC && isnan(a->brake_factor) &&
+	    get_qty(ax, ctx, "pad_friction", BC_DIM_NONE, 0, R_POS, true, 0, &a->pad_friction, e))
+		return -1;
+	if (a->type == BC_BRAKE_DRUM && isnan(a->brake_factor) && !a->has_shoes) {
+		bc_err_at(e, &ax->pos, "%s: a drum needs 'shoes' or 'brake_factor'", ctx);
+		return -1;
+	}
+	st = bc_axle_resolve(a);
+	if (st != BC_OK) {
+		if (a->type == BC_BRAKE_DRUM)
+			bc_err_at(e, &ax->pos, "%s: the leading shoe is self-locking (normal_arm <= lining_friction * friction_arm)", ctx);
+		else
+			bc_err_at(e, &ax->pos, "%s: brake gain out of range", ctx);
+		return -1;
+	}
+	return 0;
+}
+
+static int load_brakes(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "front", "rear" };
+	const struct bc_ynode *b = bc_ytree_get(root, "brakes"), *p;
+
+	if (!b) {
+		bc_err_at(e, &root->pos, "missing key 'brakes'");
+		return -1;
+	}
+	if (want_type(b, BC_Y_MAP, "brakes", e) || check_keys(b, "brakes", keys, 2, e) ||
+	    load_axle(b, "front", &d->v.axle[BC_FRONT], e) || load_axle(b, "rear", &d->v.axle[BC_REAR], e))
+		return -1;
+	if (get_map(root, "proportioning", &p, e))
+		return -1;
+	if (p) {
+		static const char *const pkeys[] = { "knee", "slope" };
+
+		d->v.valve.present = true;
+		if (check_keys(p, "proportioning", pkeys, 2, e) ||
+		    get_qty(p, "proportioning", "knee", BC_DIM_PRESSURE, 0, R_NONNEG, true, 0,
+			    &d->v.valve.knee_pa, e) ||
+		    get_qty(p, "proportioning", "slope", BC_DIM_NONE, 0, R_UNIT_CLOSED, true, 0,
+			    &d->v.valve.slope, e))
+			return -1;
+	}
+	return 0;
+}
+
+static int load_hydraulics(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "pedal_ratio", "master_cylinder_diameter", "booster", "compliance" };
+	static const char *const bkeys[] = { "ratio", "diameter", "vacuum" };
+	static const char *const ckeys[] = { "volume", "pressure" };
+	struct bc_hydraulics *h = &d->v.hyd;
+	const struct bc_ynode *n, *b, *c;
+
+	if (get_map(root, "hydraulics", &n, e))
+		return -1;
+	if (!n)
+		return 0;
+	h->present = true;
+	if (check_keys(n, "hydraulics", keys, NKEYS(keys), e) ||
+	    get_qty(n, "hydraulics", "pedal_ratio", BC_DIM_NONE, 0, R_POS, true, 0, &h->pedal_ratio, e) ||
+	    get_qty(n, "hydraulics", "master_cylinder_diameter", BC_DIM_LENGTH, 0, R_POS, true, 0,
+		    &h->mc_diameter_m, e) ||
+	    get_map(n, "booster", &b, e) || get_map(n, "compliance", &c, e))
+		return -1;
+	if (b) {
+		h->booster.present = true;
+		if (check_keys(b, "hydraulics.booster", bkeys, NKEYS(bkeys), e) ||
+		    get_qty(b, "hydraulics.booster", "ratio", BC_DIM_NONE, 0, R_GT1, false, BC_NAN,
+			    &h->booster.ratio, e) ||
+		    get_qty(b, "hydraulics.booster", "diameter", BC_DIM_LENGTH, 0, R_POS, false, 0,
+			    &h->booster.diameter_m, e) ||
+		    get_qty(b, "hydraulics.booster", "vacuum", BC_DIM_PRESSURE, 0, R_POS,
+			    bc_ytree_get(b, "diameter") != NULL, 0, &h->booster.vacuum_pa, e))
+			return -1;
+	}
+	if (c) {
+		if (check_keys(c, "hydraulics.compliance", ckeys, 2, e) ||
+		    get_qty(c, "hydraulics.compliance", "volume", BC_DIM_VOLUME, 0, R_NONNEG, true, 0,
+			    &h->compliance_m3, e) ||
+		    get_qty(c, "hydraulics.compliance", "pressure", BC_DIM_PRESSURE, 0, R_POS, true, 0,
+			    &h->compliance_pa, e))
+			return -1;
+	}
+	return 0;
+}
+
+static int load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "drag_coefficient", "frontal_area", "air_density", "drag_factor" };
+	const struct bc_ynode *n;
+	double cd, area, rho;
+
+	if (get_map(root, "aero", &n, e))
+		return -1;
+	if (!n)
+		return 0;
+	d->has_aero = true;
+	if (check_keys(n, "aero", keys, NKEYS(keys), e))
+		return -1;
+	if (bc_ytree_get(n, "drag_factor")) {
+		if (bc_ytree_get(n, "drag_coefficient") || bc_ytree_get(n, "frontal_area")) {
+			bc_err_at(e, &n->pos, "aero: give 'drag_factor' or 'drag_coefficient' with 'frontal_area', not both");
+			return -1;
+		}
+		return get_qty(n, "aero", "drag_factor", BC_DIM_DRAG, 0, R_NONNEG, true, 0,
+			       &d->v.drag_c_kg_per_m, e);
+	}
+	if (get_qty(n, "aero", "drag_coefficient", BC_DIM_NONE, 0, R_NONNEG, true, 0, &cd, e) ||
+	    get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
+	    get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e))
+		return -1;
+	d->v.drag_c_kg_per_m = 0.5 * rho * cd * area; /* C = rho Cd A / 2 */
+	return 0;
+}
+
+static int load_requirements(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "name", "load", "mu", "decel" };
+	const struct bc_ynode *n = bc_ytree_get(root, "requirements"), *c, *nm, *ld;
+	size_t cnt, i = 0;
+	double decel;
+	long idx;
+
+	if (!n)
+		return 0;
+	if (want_type(n, BC_Y_SEQ, "requirements", e))
+		return -1;
+	cnt = bc_ytree_count(n);
+	if (cnt > BC_MAX_REQS) {
+		bc_err_at(e, &n->pos, "requirements: too many (at most %d)", BC_MAX_REQS);
+		return -1;
+	}
+	d->has_requirements = true;
+	d->reqs = calloc(cnt ? cnt : 1, sizeof *d->reqs);
+	if (!d->reqs) {
+		bc_err_at(e, &n->pos, "out of memory");
+		return -1;
+	}
+	for (c = n->child; c; c = c->next, i++) {
+		struct bc_requirement *r = &d->reqs[i];
+
+		if (want_type(c, BC_Y_MAP, "requirement", e) ||
+		    check_keys(c, "requirements", keys, NKEYS(keys), e))
+			return -1;
+		nm = bc_ytree_get(c, "name");
+		ld = bc_ytree_get(c, "load");
+		if (!nm || !ld) {
+			bc_err_at(e, &c->pos, "requirement: missing key '%s'", nm ? "load" : "name");
+			return -1;
+		}
+		if (scalar_of(nm, e) || scalar_of(ld, e))
+			return -1;
+		r->name = nm->value;
+		idx = bc_vehicle_find_load(&d->v, ld->value);
+		if (idx < 0) {
+			bc_err_at(e, &ld->pos, "load: no load condition named '%.60s'", ld->value);
+			return -1;
+		}
+		r->load = (size_t)idx;
+		if (get_qty(c, "requirement", "mu", BC_DIM_NONE, 0, R_NONNEG, true, 0, &r->mu, e) ||
+		    get_qty(c, "requirement", "decel", BC_DIM_ACCEL, 0, R_POS, true, 0, &decel, e))
+			return -1;
+		r->z = decel / BC_G0;
+	}
+	d->v.reqs = d->reqs;
+	d->v.nreqs = cnt;
+	return 0;
+}
+
+static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "brakecalc", "name", "wheelbase", "tire_radius", "loads",
+					    "brakes", "proportioning", "hydraulics", "aero",
+					    "rolling_resistance", "rotating_mass_factor", "response",
+					    "requirements" };
+	const struct bc_ynode *root = d->tree, *ver, *nm;
+	struct bc_vehicle *v = &d->v;
+
+	if (want_type(root, BC_Y_MAP, "vehicle file", e) || check_keys(root, "the vehicle file", keys, NKEYS(keys), e))
+		return -1;
+	ver = bc_ytree_get(root, "brakecalc");
+	if (!ver) {
+		bc_err_at(e, &root->pos, "missing key 'brakecalc' (the schema version: brakecalc: 1)");
+		return -1;
+	}
+	if (scalar_of(ver, e))
+		return -1;
+	if (strcmp(ver->value, "1") != 0) {
+		bc_err_at(e, &ver->pos, "unsupported schema version '%.20s' (this brakecalc reads 1)", ver->value);
+		return -1;
+	}
+	nm = bc_ytree_get(root, "name");
+	if (nm && scalar_of(nm, e))
+		return -1;
+	v->name = nm ? nm->value : "";
+	v->valve.present = false;
+	if (get_qty(root, "the vehicle file", "wheelbase", BC_DIM_LENGTH, 0, R_POS, true, 0, &v->wheelbase_m, e) ||
+	    load_tire(root, d, e) || load_loads(root, d, e) || load_brakes(root, d, e) ||
+	    load_hydraulics(root, d, e) || load_aero(root, d, e) ||
+	    get_qty(root, "the vehicle file", "rolling_resistance", BC_DIM_NONE, 0, R_UNIT_CLOSED, false, 0,
+		    &v->rolling_resistance, e) ||
+	    get_qty(root, "the vehicle file", "rotating_mass_factor", BC_DIM_NONE, 0, R_GE1, false, 1,
+		    &v->rotating_mass_factor, e) ||
+	    load_response(root, d, e) || load_requirements(root, d, e))
+		return -1;
+	return 0;
+}
+
+long bc_vehicle_find_load(const struct bc_vehicle *v, const char *name)
+{
+	size_t i;
+
+	for (i = 0; i < v->nloads; i++)
+		if (strcmp(v->loads[i].name, name) == 0)
+			return (long)i;
+	return -1;
+}
+
+void bc_vehicle_doc_release(struct bc_vehicle_doc *d)
+{
+	free(d->loads);
+	free(d->reqs);
+	bc_ytree_free(d->tree);
+	free(d->origin);
+	memset(d, 0, sizeof *d);
+}
+
+int bc_vehicle_load_buffer(const char *buf, size_t len, const char *origin,
+			   const char *const *sets, size_t nsets, struct bc_vehicle_doc *d,
+			   struct bc_err *e)
+{
+	size_t i;
+
+	memset(d, 0, sizeof *d);
+	d->origin = malloc(strlen(origin) + 1);
+	if (!d->origin) {
+		bc_err_set(e, "out of memory");
+		return -1;
+	}
+	memcpy(d->origin, origin, strlen(origin) + 1);
+	d->tree = bc_ytree_parse(buf, len, d->origin, e);
+	if (!d->tree)
+		goto fail;
+	for (i = 0; i < nsets; i++) {
+		if (d->tree->type != BC_Y_MAP) {
+			bc_err_at(e, &d->tree->pos, "vehicle file: expected a map, got %s",
+				  bc_ytree_type_name(d->tree->type));
+			goto fail;
+		}
+		if (bc_ytree_set(d->tree, sets[i], e))
+			goto fail;
+	}
+	if (load_tree(d, e))
+		goto fail;
+	return 0;
+fail:
+	bc_vehicle_doc_release(d);
+	return -1;
+}
+
+int bc_vehicle_load_file(const char *path, const char *const *sets, size_t nsets,
+			 struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	struct bc_pos pos = { path, 0, 0 };
+	struct stat sb;
+	FILE *f;
+	char *buf = NULL;
+	size_t len = 0, cap = 0, n;
+	int rc = -1;
+
+	memset(d, 0, sizeof *d);
+	f = fopen(path, "rb");
+	if (!f) {
+		bc_err_at(e, &pos, "cannot open: %s", strerror(errno));
+		return -1;
+	}
+	if (fstat(fileno(f), &sb) == 0 && S_ISDIR(sb.st_mode)) {
+		bc_err_at(e, &pos, "is a directory, not a vehicle file");
+		goto out;
+	}
+	for (;;) {
+		if (len == cap) {
+			char *nb;
+
+			if (cap >= BC_Y_MAX_INPUT) {
+				bc_err_at(e, &pos, "file too large (over %u MiB)", BC_Y_MAX_INPUT >> 20);
+				goto out;
+			}
+			cap = cap ? cap * 2 : 65536;
+			nb = realloc(buf, cap);
+			if (!nb) {
+				bc_err_at(e, &pos, "out of memory");
+				goto out;
+			}
+			buf = nb;
+		}
+		n = fread(buf + len, 1, cap - len, f);
+		len += n;
+		if (n == 0)
+			break;
+	}
+	if (ferror(f)) {
+		bc_err_at(e, &pos, "read error: %s", strerror(errno));
+		goto out;
+	}
+	rc = bc_vehicle_load_buffer(buf, len, path, sets, nsets, d, e);
+out:
+	free(buf);
+	fclose(f);
+	return rc;
+}

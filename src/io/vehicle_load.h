@@ -1,0 +1,33 @@
+/* The YAML vehicle file (SPEC 2) resolved into a struct bc_vehicle. */
+#ifndef BC_VEHICLE_LOAD_H
+#define BC_VEHICLE_LOAD_H
+
+#include "bc_core.h"
+#include "diag.h"
+#include "ytree.h"
+
+#define BC_MAX_LOADS 64
+#define BC_MAX_REQS 256
+
+/* Owns the vehicle's arrays and the tree its names point into. */
+struct bc_vehicle_doc {
+	struct bc_vehicle v;
+	struct bc_load *loads;
+	struct bc_requirement *reqs;
+	struct bc_ynode *tree;
+	char *origin;           /* file name used in messages */
+	bool has_aero, has_requirements;
+};
+
+/* Load a file (or buffer) and apply `--set KEY=VALUE` overrides before
+ * validating. Returns 0, or -1 with e filled. Release with bc_vehicle_doc_release. */
+int bc_vehicle_load_file(const char *path, const char *const *sets, size_t nsets,
+			 struct bc_vehicle_doc *d, struct bc_err *e);
+int bc_vehicle_load_buffer(const char *buf, size_t len, const char *origin,
+			   const char *const *sets, size_t nsets, struct bc_vehicle_doc *d,
+			   struct bc_err *e);
+void bc_vehicle_doc_release(struct bc_vehicle_doc *d);
+/* Index of a load condition by name; -1 when absent. */
+long bc_vehicle_find_load(const struct bc_vehicle *v, const char *name);
+
+#endif
