@@ -71,7 +71,7 @@ enum bc_status bc_lockup_lines(const struct bc_load *ld, double L, double mu, st
 		out->front_slope = BC_NAN;
 	}
 	/* Gillespie (3-28): Fr = mu (Wrs - h Ff / L) / (1 + mu h / L), written as Ff(Fr). */
-	out->rear_intercept_n = ld->rear_static_n / k;
+	out->rear_intercept_n = mu * ld->rear_static_n / k;
 	out->rear_slope = -(1 + k) / k;
 	/* (3-29): both meet at the ideal point for z = mu. */
 	out->meet_front_n = mu * (ld->front_static_n + mu * w * ld->h_m / L);
