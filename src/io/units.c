@@ -299,6 +299,10 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 		snprintf(why, whylen, "trailing space");
 		return -1;
 	}
+	if (*p == '\0') {
+		*out = x; /* a bare number is in SI base units of the key's dimension */
+		return 0;
+	}
 	if (parse_units(p, mass_ctx, &got, &factor, why, whylen) != 0)
 		return -1;
 	x *= factor;

@@ -1,0 +1,128 @@
+/* Output layer: one document, three renderings. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bc_core.h"
+#include "bc_test.h"
+#include "output.h"
+
+static char *render(const struct bc_doc *d, enum bc_format f, enum bc_units u)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+
+	ck_assert_ptr_nonnull(m);
+	ck_assert_int_eq(bc_doc_write(m, d, f, u), 0);
+	fclose(m);
+	return buf;
+}
+
+static void sample(struct bc_doc *d)
+{
+	struct bc_onode *arr, *row;
+
+	bc_doc_init(d);
+	bc_out_str(d, &d->root, "name", "Name", "say \"hi\", ok");
+	bc_out_num(d, &d->root, "distance", "Distance", BC_Q_LENGTH, 2, 66.6695);
+	bc_out_num(d, &d->root, "undefined", "Undefined", BC_Q_Z, 3, BC_NAN);
+	arr = bc_out_arr(d, &d->root, "rows", "Rows");
+	for (int i = 1; i <= 2; i++) {
+		row = bc_out_row(d, arr);
+		bc_out_num(d, row, "pressure", "P", BC_Q_PRESSURE, 1, i * 100 * PSI);
+		bc_out_num(d, row, "z", "z", BC_Q_Z, 3, 0.1 * i);
+		bc_out_str(d, row, "axle", "axle", i == 1 ? "front" : NULL);
+	}
+}
+
+START_TEST(json_rendering)
+{
+	struct bc_doc d;
+	char *s;
+
+	sample(&d);
+	s = render(&d, BC_FMT_JSON, BC_UNITS_US);
+	/* JSON is SI whatever --units says, shortest round-trip digits, null for NaN */
+	ck_assert_ptr_nonnull(strstr(s, "\"name\": \"say \\\"hi\\\", ok\""));
+	ck_assert_ptr_nonnull(strstr(s, "\"distance\": 66.6695"));
+	ck_assert_ptr_nonnull(strstr(s, "\"undefined\": null"));
+	ck_assert_ptr_nonnull(strstr(s, "\"pressure\": 689475.7293168361"));
+	ck_assert_ptr_nonnull(strstr(s, "\"z\": 0.2"));
+	ck_assert_ptr_nonnull(strstr(s, "\"axle\": null"));
+	free(s);
+	bc_doc_free(&d);
+}
+END_TEST
+
+START_TEST(csv_rendering)
+{
+	struct bc_doc d;
+	char *s;
+
+	sample(&d);
+	s = render(&d, BC_FMT_CSV, BC_UNITS_US);
+	ck_assert_str_eq(s, "pressure [psi],z [g],axle\r\n100,0.1,front\r\n200,0.2,\r\n");
+	free(s);
+	bc_doc_free(&d);
+	/* no table: the scalars as one row, quoted per RFC 4180 */
+	bc_doc_init(&d);
+	bc_out_str(&d, &d.root, "name", "Name", "say \"hi\", ok");
+	bc_out_num(&d, &d.root, "speed", "Speed", BC_Q_SPEED, 1, 10);
+	s = render(&d, BC_FMT_CSV, BC_UNITS_SI);
+	ck_assert_str_eq(s, "name,speed [km/h]\r\n\"say \"\"hi\"\", ok\",36\r\n");
+	free(s);
+	bc_doc_free(&d);
+}
+END_TEST
+
+START_TEST(table_rendering)
+{
+	struct bc_doc d;
+	char *s;
+
+	sample(&d);
+	s = render(&d, BC_FMT_TABLE, BC_UNITS_SI);
+	ck_assert_ptr_nonnull(strstr(s, "Distance   66.67 m\n"));
+	ck_assert_ptr_nonnull(strstr(s, "Undefined  -\n"));
+	ck_assert_ptr_nonnull(strstr(s, "[kPa]"));
+	ck_assert_ptr_nonnull(strstr(s, "689.5"));
+	free(s);
+	s = render(&d, BC_FMT_TABLE, BC_UNITS_US);
+	ck_assert_ptr_nonnull(strstr(s, "218.73 ft"));
+	ck_assert_ptr_nonnull(strstr(s, "[psi]"));
+	free(s);
+	bc_doc_free(&d);
+}
+END_TEST
+
+START_TEST(shortest_round_trip)
+{
+	static const double xs[] = { 0.1, 1.0 / 3, 2.0 / 3 * 1e-300, 6894.757293168361, 1e22, 5e-324 };
+	char buf[40];
+
+	for (size_t i = 0; i < sizeof xs / sizeof xs[0]; i++) {
+		bc_fmt_double(buf, sizeof buf, xs[i]);
+		ck_assert(strtod(buf, NULL) >= xs[i] && strtod(buf, NULL) <= xs[i]);
+	}
+	bc_fmt_double(buf, sizeof buf, 0.1);
+	ck_assert_str_eq(buf, "0.1");
+}
+END_TEST
+
+Suite *output_suite(void);
+Suite *output_suite(void)
+{
+	Suite *s = suite_create("output");
+	TCase *t = tcase_create("output");
+
+	tcase_add_test(t, json_rendering);
+	tcase_add_test(t, csv_rendering);
+	tcase_add_test(t, table_rendering);
+	tcase_add_test(t, shortest_round_trip);
+	suite_add_tcase(s, t);
+	return s;
+}
+
+BC_TEST_MAIN(output_suite)
