@@ -58,8 +58,12 @@ check: lint-core lint-man check-unit check-cli
 check-unit: $(UNIT_BIN)
 	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) ./$$t; done
 
-check-cli: $(BIN)
-	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" sh tests/cli/run.sh
+$(B)/tests/jget: tests/cli/jget.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 -O2 -Wall -Wextra -o $@ $<
+
+check-cli: $(BIN) $(B)/tests/jget
+	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" JGET=$(CURDIR)/$(B)/tests/jget sh tests/cli/run.sh
 
 # Same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 check-asan:

@@ -33,7 +33,7 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *arg)
 	struct stop_args *a = state;
 	char opt[32];
 
-	snprintf(opt, sizeof opt, "--%s", id >= O_DECEL && id <= O_MU ? mode_names[id] : "option");
+	snprintf(opt, sizeof opt, "--%s", stop_opts[id - 1].name);
 	if (id >= O_DECEL && id <= O_MU) {
 		if (a->mode) {
 			bc_err_set(&c->e, "--%s and --%s: give exactly one way to say how hard it brakes",

@@ -1,0 +1,249 @@
+#!/bin/sh
+# CLI tests: run the binary on the example vehicles and on bad input, compare
+# JSON/CSV with expected values (tolerances stated), and run the man page's
+# EXAMPLES. Usage: BRAKECALC=./brakecalc JGET=build/tests/jget sh tests/cli/run.sh
+set -u
+BC=${BRAKECALC:-./brakecalc}
+JGET=${JGET:-build/tests/jget}
+T=$(mktemp -d "${TMPDIR:-/tmp}/bccli.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+pass=0
+fail=0
+
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+bc() { $BC "$@"; }
+
+# near ACTUAL EXPECTED TOL: |a - e| <= tol
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a != "" && d <= t) }'; }
+
+# jcheck NAME FILE PATH EXPECTED TOL
+jcheck() {
+	v=$($JGET "$2" "$3" 2>&1)
+	if near "$v" "$4" "$5"; then ok; else bad "$1: $3 = '$v', expected $4 +/- $5"; fi
+}
+
+# jstr NAME FILE PATH EXPECTED
+jstr() {
+	v=$($JGET "$2" "$3" 2>&1)
+	if [ "$v" = "$4" ]; then ok; else bad "$1: $3 = '$v', expected '$4'"; fi
+}
+
+# run_json NAME OUTFILE ARGS...: must exit 0 and print valid JSON
+run_json() {
+	name=$1 out=$2
+	shift 2
+	if bc "$@" -f json >"$out" 2>"$T/err"; then
+		if $JGET "$out"; then ok; else bad "$name: invalid JSON"; fi
+	else
+		bad "$name: exit $? ($(cat "$T/err"))"
+	fi
+}
+
+# expect_usage NAME NEEDLE ARGS...: exit 2, empty stdout, stderr 'brakecalc: ...NEEDLE...'
+expect_usage() {
+	name=$1 needle=$2
+	shift 2
+	bc "$@" >"$T/out" 2>"$T/err"
+	rc=$?
+	if [ $rc -ne 2 ]; then bad "$name: exit $rc, expected 2"; return; fi
+	if [ -s "$T/out" ]; then bad "$name: stdout not empty"; return; fi
+	if [ "$(wc -l <"$T/err")" -ne 1 ] || ! grep -q '^brakecalc: ' "$T/err"; then
+		bad "$name: stderr is not one 'brakecalc:' line: $(cat "$T/err")"
+		return
+	fi
+	if grep -qF -- "$needle" "$T/err"; then ok; else bad "$name: stderr '$(cat "$T/err")' lacks '$needle'"; fi
+}
+
+# ---- every example vehicle, every format ----
+for f in vehicles/*.yaml; do
+	run_json "show $f" "$T/show.json" show "$f"
+	for fmt in table csv; do
+		if bc show "$f" -f $fmt >"$T/o" 2>"$T/err" && [ -s "$T/o" ] && [ ! -s "$T/err" ]; then ok; else bad "show $f -f $fmt"; fi
+	done
+	bc show "$f" -u us >/dev/null 2>&1 && ok || bad "show $f -u us"
+done
+
+# ---- show: resolved values ----
+run_json show "$T/g.json" show vehicles/gillespie-car.yaml
+jcheck show-gl "$T/g.json" loads.0.weight 18122.0548605713 1e-6           # 4074 lbf in N
+jcheck show-gl "$T/g.json" loads.0.b 1.4949776632302405 1e-12              # 2210*108.5/4074 in
+jcheck show-gl "$T/g.json" axles.0.gain 0.000327741 1e-9                   # 20 in^3
+jcheck show-gl "$T/g.json" valve.knee 1999479.6 0.1                       # 290 psi
+run_json show "$T/s.json" show vehicles/surrey-fwd-car.yaml
+jcheck show-surrey "$T/s.json" axles.0.gain 0.000199504 1e-9             # 0.6*pi/4*0.056^2*0.135
+jcheck show-surrey "$T/s.json" axles.0.brake_factor 0.6 1e-12
+jcheck show-surrey "$T/s.json" installed_front_share 0.8002 0.0001
+run_json show "$T/m.json" show vehicles/mining-truck.yaml
+jcheck show-mining "$T/m.json" loads.0.front_fraction 0.363 1e-12
+jcheck show-mining "$T/m.json" axles.1.rise_time 1.0066 1e-12
+jstr show-mining "$T/m.json" response.per_axle true
+# --set is applied before validation and shows in `show`
+run_json set "$T/set.json" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=0.62m --set brakes.rear.gain=12in*lbf/psi
+jcheck set "$T/set.json" loads.0.cg_height 0.62 1e-15
+jcheck set "$T/set.json" axles.1.gain 0.000196645 1e-9
+expect_usage set-range "cg_height must be > 0" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=-1m
+expect_usage set-dim "brakecalc: loads.gvwr.cg_height=3kg: cg_height: expected a length" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=3kg
+
+# ---- efficiency vs pressure: Gillespie's table (seeds/000; the seed rounds
+# forces to 1 lb, z and mu to 0.001, efficiency to 1 %) ----
+run_json eff "$T/e.json" efficiency vehicles/gillespie-car.yaml --pressure-step 100psi --pressure-max 700psi
+LB=4.4482216152605
+i=0
+for row in "330 231 .138 97" "661 462 .276 99" "991 677 .409 94" "1321 747 .508 100" \
+	"1651 816 .606 98" "1982 886 .704 98" "2312 955 .802 98"; do
+	set -- $row
+	jcheck eff-gl "$T/e.json" rows.$i.force_front "$(awk -v x="$1" -v l=$LB 'BEGIN{print x*l}')" "$LB"
+	jcheck eff-gl "$T/e.json" rows.$i.force_rear "$(awk -v x="$2" -v l=$LB 'BEGIN{print x*l}')" "$LB"
+	jcheck eff-gl "$T/e.json" rows.$i.z "$3" 0.001
+	jcheck eff-gl "$T/e.json" rows.$i.efficiency "$(awk -v x="$4" 'BEGIN{print x/100}')" 0.01
+	i=$((i + 1))
+done
+bc efficiency vehicles/gillespie-car.yaml --pressure-step 100psi --pressure-max 700psi -f csv -u us >"$T/e.csv"
+if head -1 "$T/e.csv" | grep -q '^pressure_front \[psi\],pressure_rear \[psi\],force_front \[lbf\]' && [ "$(wc -l <"$T/e.csv")" -eq 8 ]; then ok; else bad "efficiency csv: $(head -1 "$T/e.csv")"; fi
+# CSV and JSON carry the same numbers (psi -> Pa)
+v=$(awk -F, 'NR==4 {print $2}' "$T/e.csv")
+near "$v" 293 1e-9 && ok || bad "csv rear pressure at 300 psi: $v"
+
+# ---- efficiency vs mu: Surrey A3 (seeds/001) ----
+# The seed took b = 1.51 m and phi = 0.8 exactly: with those its digits match.
+run_json a3 "$T/a3.json" efficiency vehicles/surrey-fwd-car.yaml --vs-mu --mu-max 1.6 \
+	--set loads.laden.front_fraction=0.5490909090909091 --set brakes.rear.piston_diameter=31.019055726791848mm
+jcheck a3 "$T/a3.json" rows.0.efficiency_front 0.70298 1e-5
+jcheck a3 "$T/a3.json" rows.0.efficiency_rear 2.059801 1e-5
+jcheck a3 "$T/a3.json" rows.9.efficiency 0.89881 1e-5
+jcheck a3 "$T/a3.json" rows.13.efficiency 0.970266 1e-5
+jstr a3 "$T/a3.json" rows.12.limiting_axle front
+jstr a3 "$T/a3.json" rows.13.limiting_axle rear
+# the file as it is (31 mm rear pistons, 55:45) within 0.2 % of A3
+run_json a3-file "$T/a3f.json" efficiency vehicles/surrey-fwd-car.yaml --vs-mu --mu-max 1.4
+jcheck a3-file "$T/a3f.json" rows.0.efficiency_front 0.70298 0.0014
+jcheck a3-file "$T/a3f.json" rows.13.efficiency 0.970266 0.0019
+
+# ---- ideal: Surrey unladen at 1.3 g (seeds/001: 13,180 N / 3,382 N with g = 9.8;
+# with g0: 13,189 N and 3,384 N) ----
+run_json ideal "$T/i.json" ideal vehicles/surrey-fwd-car.yaml --load unladen --z-max 1.3 --z-step 0.1 --mu 0.3,0.81
+jcheck ideal "$T/i.json" rows.13.z 1.3 1e-12
+jcheck ideal "$T/i.json" rows.13.front_force 13189.4 0.5
+jcheck ideal "$T/i.json" rows.13.rear_force 3383.9 0.5
+jcheck ideal "$T/i.json" rows.13.front_share 0.7958 0.00005
+jcheck ideal "$T/i.json" critical_z 1.32315 0.00005    # (0.80019*2.75 - 1.5125)/0.52
+jstr ideal "$T/i.json" load unladen
+jcheck ideal "$T/i.json" lockup.1.mu 0.81 1e-12
+run_json ideal-valve "$T/iv.json" ideal vehicles/gillespie-car.yaml
+jstr ideal-valve "$T/iv.json" critical_z null                 # a valve: not a straight line
+run_json ideal-all "$T/ia.json" ideal vehicles/gillespie-car.yaml --all-loads
+jstr ideal-all "$T/ia.json" loads.1.load lightly_loaded
+
+# ---- stop: Gillespie examples (seeds/000), g0 instead of 32.2 ft/s^2 ----
+run_json stop1 "$T/st.json" stop vehicles/gillespie-light-truck.yaml --speed 60mph --force 2000lbf --no-aero
+jcheck stop1 "$T/st.json" distance 66.6682 0.0005          # 218.73 ft
+jcheck stop1 "$T/st.json" time 4.971 0.0005
+jcheck stop1 "$T/st.json" z 0.55021 0.00001
+jcheck stop1 "$T/st.json" power_initial 238623.96 0.01      # 2000 lbf * 88 ft/s = 320 hp
+jcheck stop1 "$T/st.json" power_mean 119311.98 0.01         # 160 hp
+run_json stop2 "$T/st2.json" stop vehicles/gillespie-light-truck.yaml --speed 60mph --force 2000lbf
+jcheck stop2 "$T/st2.json" distance 65.4895 0.065          # 214.7 ft within 0.1 %
+jcheck stop2 "$T/st2.json" time 4.908 0.005
+# each mode gives the same result when it describes the same force
+bc stop vehicles/gillespie-light-truck.yaml --speed 60mph --decel 0.5502063273727649g --no-aero -f json >"$T/d.json"
+jcheck modes "$T/d.json" distance "$($JGET "$T/st.json" distance)" 1e-9
+p=$(awk -v f=2000 'BEGIN { print f }')
+bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --pressure 5MPa -f json >"$T/p.json"
+F=$($JGET "$T/p.json" brake_force)
+bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --force "${F}N" -f json >"$T/f.json"
+jcheck modes "$T/f.json" distance "$($JGET "$T/p.json" distance)" 1e-9
+# results do not depend on the units used on the command line
+bc stop vehicles/gillespie-light-truck.yaml --speed 96.56064km/h --force 8896.443230521N -f json >"$T/si.json"
+jcheck units "$T/si.json" distance "$($JGET "$T/st2.json" distance)" 1e-9
+# ... nor in the file
+sed -e 's/3635 lbf/1648.8082 kg/' -e 's/0.00935 lbf\*s^2\/ft^2/0.44767 kg\/m/' vehicles/gillespie-light-truck.yaml >"$T/si.yaml"
+bc stop "$T/si.yaml" --speed 60mph --force 2000lbf -f json >"$T/si2.json"
+jcheck units-file "$T/si2.json" distance "$($JGET "$T/st2.json" distance)" 1e-4
+# --mu says which axle limits; response times per axle (mining truck, Table 12)
+run_json stop-mu "$T/mu.json" stop vehicles/mining-truck.yaml --speed 25km/h --mu 0.5
+v=$($JGET "$T/mu.json" limiting_axle)
+case $v in front|rear) ok ;; *) bad "stop --mu limiting_axle '$v'" ;; esac
+jcheck stop-mu "$T/mu.json" response_time 1.1086 1e-12      # rear 0.0853 + 1.0066... front 0.1039+1.0047
+# a grade steeper than the brakes hold is an error, not NaN
+expect_usage nostop "cannot stop" stop vehicles/gillespie-light-truck.yaml --speed 60mph --force 100lbf --grade -30%
+# MFDD of a constant deceleration is that deceleration
+jcheck mfdd "$T/st.json" mfdd "$($JGET "$T/st.json" deceleration)" 1e-9
+
+# ---- command line ----
+expect_usage unknown-cmd "unknown command 'stpo' (did you mean 'stop'?)" stpo vehicles/gillespie-car.yaml
+expect_usage no-speed "stop needs --speed" stop vehicles/gillespie-car.yaml --decel 0.5g
+expect_usage two-modes "give exactly one way" stop vehicles/gillespie-car.yaml --speed 50mph --decel 0.5g --mu 0.8
+expect_usage no-mode "say how hard it brakes" stop vehicles/gillespie-car.yaml --speed 50mph
+expect_usage no-value "option '--speed' needs a value" stop vehicles/gillespie-car.yaml --speed
+expect_usage no-format-value "option '-f' needs a value" show vehicles/gillespie-car.yaml -f
+expect_usage repeated "--speed: given twice" stop vehicles/gillespie-car.yaml --speed 1mph --speed 2mph --decel 1g
+expect_usage unknown-opt "unknown option '--sped'" stop vehicles/gillespie-car.yaml --sped 3
+expect_usage bad-format "expected table, csv or json" show vehicles/gillespie-car.yaml -f xml
+expect_usage bad-units "expected si or us" show vehicles/gillespie-car.yaml -u imperial
+expect_usage bad-load "did you mean 'gvwr'" show vehicles/gillespie-car.yaml --load gvrw
+expect_usage speed-dim "--speed: expected a speed, got a length" stop vehicles/gillespie-car.yaml --speed 100m --decel 1g
+expect_usage no-vehicle "missing VEHICLE.yaml" show
+expect_usage two-vehicles "unexpected argument" show vehicles/gillespie-car.yaml vehicles/gillespie-car.yaml
+expect_usage pedal-needs "needs 'hydraulics'" stop vehicles/gillespie-car.yaml --speed 50mph --pedal-force 300N
+expect_usage vs-mu-conflict "do not go with --vs-mu" efficiency vehicles/gillespie-car.yaml --vs-mu --pressure-max 5MPa
+expect_usage too-many-rows "more than 100000 rows" ideal vehicles/gillespie-car.yaml --z-step 1e-6
+expect_usage missing-file "cannot open" show tests/no-such-file.yaml
+expect_usage directory "is a directory" show tests
+expect_usage no-cmd "missing subcommand" -f json
+bc --version | grep -q '^brakecalc [0-9]' && ok || bad "--version"
+bc --help >"$T/h" && grep -q 'efficiency' "$T/h" && ok || bad "--help"
+bc help stop >"$T/h" && grep -q -- '--pedal-force' "$T/h" && ok || bad "help stop"
+bc stop --help >"$T/h2" && cmp -s "$T/h" "$T/h2" && ok || bad "stop --help differs from help stop"
+bc -f json show vehicles/gillespie-car.yaml >/dev/null && ok || bad "global option before the subcommand"
+# every subcommand of --help has a section in the man page
+for c in $(awk '/^subcommands:/ {f = 1; next} f && /^  [a-z]/ {print $1} /^$/ {f = 0}' "$T/h" 2>/dev/null; bc --help | awk '/^subcommands:/ {f=1; next} f && NF == 0 {f=0} f {print $1}'); do
+	grep -q "^\.SS $c\$" man/brakecalc.1 && ok || bad "man/brakecalc.1 has no '.SS $c'"
+done
+# a closed stdout is an error, not a crash
+bc show vehicles/gillespie-car.yaml >&- 2>"$T/err"
+rc=$?
+[ $rc -eq 2 ] && grep -q 'writing output failed' "$T/err" && ok || bad "closed stdout: exit $rc $(cat "$T/err")"
+
+# ---- bad vehicle files: exit 2, one line with file:line:col ----
+n=0
+while IFS='|' read -r file msg; do
+	case $file in '#'*|'') continue ;; esac
+	n=$((n + 1))
+	bc show "tests/bad/$file" >"$T/out" 2>"$T/err"
+	rc=$?
+	want="brakecalc: tests/bad/$file:$msg"
+	if [ $rc -eq 2 ] && [ ! -s "$T/out" ] && [ "$(cat "$T/err")" = "$want" ]; then ok; else
+		bad "tests/bad/$file: exit $rc, stderr '$(cat "$T/err")', expected '$want'"
+	fi
+done <tests/bad/EXPECT
+[ $n -ge 30 ] && ok || bad "only $n bad inputs"
+# generated: binary garbage, a 5 MB file, deep nesting, 100k keys
+head -c 4096 /dev/urandom >"$T/garbage.yaml" 2>/dev/null || dd if=/dev/urandom of="$T/garbage.yaml" bs=4096 count=1 2>/dev/null
+expect_usage garbage "garbage.yaml:" show "$T/garbage.yaml"
+printf '\000\001\002brakecalc: 1\n' >"$T/nul.yaml"
+expect_usage nul "nul.yaml:1:1: invalid input" show "$T/nul.yaml"
+awk 'BEGIN { print "brakecalc: 1"; print "wheelbase: 3 m"; print "tire_radius: 0.3 m"; print "loads:"; for (i = 0; i < 200000; i++) printf "  k%d: { mass: 1 kg }\n", i }' >"$T/big.yaml"
+[ "$(wc -c <"$T/big.yaml")" -gt 5000000 ] && ok || bad "big.yaml is not over 5 MB"
+expect_usage big "big.yaml:5:3: loads: too many load conditions (at most 64)" show "$T/big.yaml"
+awk 'BEGIN { for (i = 0; i < 100000; i++) printf "["; print "" }' >"$T/deep.yaml"
+expect_usage deep "nesting deeper than 32 levels" show "$T/deep.yaml"
+awk 'BEGIN { print "brakecalc: 1"; for (i = 0; i < 100000; i++) printf "k%d: 1\n", i }' >"$T/keys.yaml"
+expect_usage keys "keys.yaml:2:1: unknown key 'k0'" show "$T/keys.yaml"
+awk 'BEGIN { printf "brakecalc: 1\nname: \""; for (i = 0; i < 5000000; i++) printf "x"; print "\"" }' >"$T/long.yaml"
+expect_usage long "value too long" show "$T/long.yaml"
+printf '\357\273\277brakecalc: 1\r\nwheelbase: 2.75 m\r\ntire_radius: 0.3 m\r\nloads:\r\n  l: { mass: 1000 kg, front_fraction: 0.5, cg_height: 0.5 m }\r\nbrakes:\r\n  front: { gain: 1e-4 }\r\n  rear: { gain: 1e-4 }\r\n' >"$T/bom.yaml"
+bc show "$T/bom.yaml" >/dev/null 2>&1 && ok || bad "BOM and CRLF file rejected"
+
+# ---- the man page's EXAMPLES run as they are written ----
+sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/brakecalc.1 | sed -n 's/^\\\$ //p' | sed 's/\\-/-/g; s/\\(aq/'"'"'/g' >"$T/examples"
+[ -s "$T/examples" ] && ok || bad "no EXAMPLES in man/brakecalc.1"
+while read -r line; do
+	cmd=$(printf '%s\n' "$line" | sed "s|^brakecalc|$BC|")
+	sh -c "$cmd" >/dev/null 2>"$T/err"
+	rc=$?
+	if [ $rc -le 1 ] && [ ! -s "$T/err" ]; then ok; else bad "man example '$line': exit $rc $(cat "$T/err")"; fi
+done <"$T/examples"
+
+echo "cli: $pass passed, $fail failed"
+[ $fail -eq 0 ]
