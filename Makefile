@@ -32,10 +32,13 @@ UNIT_SRC := $(wildcard tests/unit/check_*.c)
 UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BIN      ?= brakecalc
 
-.PHONY: all check check-unit check-cli check-asan check-valgrind lint-core lint-man \
+.PHONY: all check-all check check-unit check-cli check-asan check-valgrind lint-core lint-man \
         install deps bench clean
 
 all: $(BIN)
+
+# README's test command: everything, plain and instrumented.
+check-all: check check-asan check-valgrind
 
 $(B)/%.o: %.c $(wildcard src/*/*.h)
 	@mkdir -p $(dir $@)

@@ -289,7 +289,10 @@ static void table_rows(FILE *f, const struct bc_onode *arr, enum bc_units u, int
 		char ub[64];
 		const char *us = unit_of(c, u);
 
-		snprintf(ub, sizeof ub, *us ? "[%s]" : "", us);
+		if (*us)
+			snprintf(ub, sizeof ub, "[%s]", us);
+		else
+			ub[0] = '\0';
 		fprintf(f, "%s%*s", i ? "  " : "", (int)w[i], ub);
 	}
 	fputc('\n', f);

@@ -236,7 +236,7 @@ printf '\357\273\277brakecalc: 1\r\nwheelbase: 2.75 m\r\ntire_radius: 0.3 m\r\nl
 bc show "$T/bom.yaml" >/dev/null 2>&1 && ok || bad "BOM and CRLF file rejected"
 
 # ---- the man page's EXAMPLES run as they are written ----
-sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/brakecalc.1 | sed -n 's/^\\\$ //p' | sed 's/\\-/-/g; s/\\(aq/'"'"'/g' >"$T/examples"
+sed -n '/^\.SH EXAMPLES/,/^\.SH /p' man/brakecalc.1 | sed -n 's/^\\&\$ //p' | sed 's/\\-/-/g; s/\\(aq/'"'"'/g' >"$T/examples"
 [ -s "$T/examples" ] && ok || bad "no EXAMPLES in man/brakecalc.1"
 while read -r line; do
 	cmd=$(printf '%s\n' "$line" | sed "s|^brakecalc|$BC|")
