@@ -63,5 +63,7 @@ int cmd_show(struct bc_cli *c, int argc, char **argv);
 int cmd_stop(struct bc_cli *c, int argc, char **argv);
 int cmd_ideal(struct bc_cli *c, int argc, char **argv);
 int cmd_efficiency(struct bc_cli *c, int argc, char **argv);
+int cmd_booster(struct bc_cli *c, int argc, char **argv);
+int cmd_size(struct bc_cli *c, int argc, char **argv);
 
 #endif

@@ -24,6 +24,11 @@ static const struct bc_cmd commands[] = {
 	{ "efficiency", cmd_efficiency, "braking efficiency vs application pressure or friction",
 	  "brakecalc efficiency VEHICLE.yaml [--pressure-max P] [--pressure-step P]\n"
 	  "brakecalc efficiency VEHICLE.yaml --vs-mu [--mu-max MU] [--mu-step MU]\n" },
+	{ "booster", cmd_booster, "boost ratio, saturation, pedal force / pressure / travel vs deceleration",
+	  "brakecalc booster VEHICLE.yaml [--target-decel D --pedal-force F]\n"
+	  "       [--pedal-force-max F] [--pedal-force-step F]\n" },
+	{ "size", cmd_size, "rear caliper piston for a front share",
+	  "brakecalc size VEHICLE.yaml (--front-share PHI | --ideal-at Z) [--standard-sizes LIST]\n" },
 };
 
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

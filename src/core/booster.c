@@ -34,3 +34,75 @@ enum bc_status bc_line_pressure(const struct bc_hydraulics *h, double pedal_n, d
 	*p_pa = bc_booster_output(&h->booster, pedal_n * h->pedal_ratio) / amc;
 	return BC_OK;
 }
+
+double bc_mc_area(const struct bc_hydraulics *h)
+{
+	return bc_piston_area(1, h->mc_diameter_m);
+}
+
+/* SPEC 4.6: the application pressure p with z(p) = z, then B = p A_mc / (F L_p). */
+enum bc_status bc_boost_ratio_for(const struct bc_vehicle *v, const struct bc_load *ld, double z,
+				  double pedal_n, double *ratio)
+{
+	double p;
+	enum bc_status st;
+
+	if (!v->hyd.present || !(z > 0) || !(pedal_n > 0) || !(bc_mc_area(&v->hyd) > 0) ||
+	    !(v->hyd.pedal_ratio > 0))
+		return BC_EINVAL;
+	st = bc_pressure_for_force(v, z * bc_load_weight(ld), &p);
+	if (st != BC_OK)
+		return st;
+	*ratio = p * bc_mc_area(&v->hyd) / (pedal_n * v->hyd.pedal_ratio);
+	return BC_OK;
+}
+
+/* Pedal force that gives line pressure p, through the saturation knee. */
+enum bc_status bc_pedal_for_pressure(const struct bc_hydraulics *h, double p_pa, double *pedal_n)
+{
+	const struct bc_booster *b = &h->booster;
+	double out = p_pa * bc_mc_area(h), fin;
+
+	if (!h->present || !(h->pedal_ratio > 0) || !(out >= 0))
+		return BC_EINVAL;
+	if (!b->present) {
+		fin = out;
+	} else {
+		double sat = bc_booster_saturation_input(b);
+
+		if (!(b->ratio > 1))
+			return BC_EINVAL;
+		fin = out / b->ratio;
+		if (fin > sat)
+			fin = out - b->vacuum_pa * BC_PI * b->diameter_m * b->diameter_m / 4.0;
+	}
+	*pedal_n = fin / h->pedal_ratio;
+	return BC_OK;
+}
+
+double bc_pedal_travel(const struct bc_hydraulics *h, double p_pa)
+{
+	if (!(h->compliance_pa > 0))
+		return BC_NAN;
+	/* V(p) scaled linearly from the compliance point; travel = L_p V / A_mc */
+	return h->pedal_ratio * (h->compliance_m3 * p_pa / h->compliance_pa) / bc_mc_area(h);
+}
+
+/* Surrey eq 5-8: with equal pressures, n_r p_r d_r^2 r_r C*_r =
+ * n_f p_f d_f^2 r_f C*_f (1 - phi) / phi (p = pistons per side). */
+enum bc_status bc_rear_piston_for_share(const struct bc_vehicle *v, double phi, double *d_m)
+{
+	const struct bc_axle *f = &v->axle[BC_FRONT], *r = &v->axle[BC_REAR];
+	double rhs, lhs_per_d2;
+
+	if (!(phi > 0 && phi < 1) || f->type == BC_BRAKE_GAIN || f->type == BC_BRAKE_SCAM ||
+	    r->type == BC_BRAKE_GAIN || r->type == BC_BRAKE_SCAM)
+		return BC_EINVAL;
+	rhs = f->count * f->pistons * f->piston_diameter_m * f->piston_diameter_m * f->effective_radius_m *
+	      f->brake_factor / f->tire_radius_m * (1 - phi) / phi;
+	lhs_per_d2 = r->count * r->pistons * r->effective_radius_m * r->brake_factor / r->tire_radius_m;
+	if (!(lhs_per_d2 > 0) || !(rhs > 0))
+		return BC_EINVAL;
+	*d_m = sqrt(rhs / lhs_per_d2);
+	return BC_OK;
+}

@@ -170,6 +170,34 @@ expect_usage nostop "cannot stop" stop vehicles/gillespie-light-truck.yaml --spe
 # MFDD of a constant deceleration is that deceleration
 jcheck mfdd "$T/st.json" mfdd "$($JGET "$T/st.json" deceleration)" 1e-9
 
+# ---- booster and size: Surrey Q1 (seeds/001) ----
+run_json booster "$T/b.json" booster vehicles/surrey-fwd-car.yaml --target-decel 1g --pedal-force 290N
+jcheck booster "$T/b.json" boost_ratio 2.96 0.0005
+jcheck booster "$T/b.json" saturation_input_force 1251.2 0.5
+jcheck booster "$T/b.json" saturation_pedal_force 250.2 0.1
+jcheck booster "$T/b.json" saturation_z 0.863 0.0005
+jcheck booster "$T/b.json" z_at_pedal_force 0.909 0.0005
+jcheck booster "$T/b.json" pedal_force_for_target 368 0.5
+jstr booster "$T/b.json" beyond_saturation true
+jcheck booster "$T/b.json" rows.0.pedal_force 0 1e-12
+bc booster vehicles/surrey-fwd-car.yaml --target-decel 1g --pedal-force 290N -f json 2>"$T/err" >/dev/null
+grep -q '^brakecalc: warning: 290.0 N at the pedal is beyond the booster' "$T/err" && ok || bad "booster saturation warning: $(cat "$T/err")"
+run_json booster-file "$T/b2.json" booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=2.96
+jcheck booster-file "$T/b2.json" pressure_per_pedal_force 33267.3 0.1   # Surrey eq 22
+jcheck booster-file "$T/b2.json" decel_per_pedal_force 0.0338 0.00005   # Surrey eq 21
+jcheck booster-file "$T/b2.json" rows.2.pedal_travel 0.018695 0.000005   # 50 N; the seed's table says 0.018297
+expect_usage booster-needs-ratio "booster needs 'hydraulics.booster.ratio'" booster vehicles/surrey-fwd-car.yaml
+expect_usage booster-needs-hyd "needs 'hydraulics'" booster vehicles/gillespie-car.yaml
+expect_usage booster-ratio-1 "ratio must be > 1" booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=1
+expect_usage booster-mc-0 "master_cylinder_diameter must be > 0" booster vehicles/surrey-fwd-car.yaml --set hydraulics.master_cylinder_diameter=0mm
+run_json size "$T/z.json" size vehicles/surrey-fwd-car.yaml --front-share 0.8
+jcheck size "$T/z.json" rear_piston_diameter 0.03102 0.000005
+run_json size-ideal "$T/z2.json" size vehicles/surrey-fwd-car.yaml --ideal-at 1.3g --standard-sizes 28mm,30mm,32mm,34mm
+jcheck size-ideal "$T/z2.json" rear_piston_diameter 0.03142 0.000005
+jcheck size-ideal "$T/z2.json" standard_piston_diameter 0.032 1e-12
+expect_usage size-gain "size needs both axles from components" size vehicles/gillespie-car.yaml --front-share 0.7
+expect_usage size-mode "exactly one of --front-share and --ideal-at" size vehicles/surrey-fwd-car.yaml
+
 # ---- command line ----
 expect_usage unknown-cmd "unknown command 'stpo' (did you mean 'stop'?)" stpo vehicles/gillespie-car.yaml
 expect_usage no-speed "stop needs --speed" stop vehicles/gillespie-car.yaml --decel 0.5g
