@@ -65,5 +65,6 @@ int cmd_ideal(struct bc_cli *c, int argc, char **argv);
 int cmd_efficiency(struct bc_cli *c, int argc, char **argv);
 int cmd_booster(struct bc_cli *c, int argc, char **argv);
 int cmd_size(struct bc_cli *c, int argc, char **argv);
+int cmd_proportion(struct bc_cli *c, int argc, char **argv);
 
 #endif

@@ -24,6 +24,10 @@ static const struct bc_cmd commands[] = {
 	{ "efficiency", cmd_efficiency, "braking efficiency vs application pressure or friction",
 	  "brakecalc efficiency VEHICLE.yaml [--pressure-max P] [--pressure-step P]\n"
 	  "brakecalc efficiency VEHICLE.yaml --vs-mu [--mu-max MU] [--mu-step MU]\n" },
+	{ "proportion", cmd_proportion, "proportioning valve against performance triangles, fitted with NLopt",
+	  "brakecalc proportion VEHICLE.yaml [--knee P --slope S | --straight] [--requirements NAME|FILE]\n"
+	  "brakecalc proportion VEHICLE.yaml --optimize [--front-first] [--pressure-max P]\n"
+	  "       [--also-gain-ratio [--gain-ratio-range LO,HI]] [--requirements NAME|FILE]\n" },
 	{ "booster", cmd_booster, "boost ratio, saturation, pedal force / pressure / travel vs deceleration",
 	  "brakecalc booster VEHICLE.yaml [--target-decel D --pedal-force F]\n"
 	  "       [--pedal-force-max F] [--pedal-force-step F]\n" },

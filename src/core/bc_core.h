@@ -230,6 +230,42 @@ struct bc_stop_out {
 enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		       const struct bc_stop_in *in, struct bc_stop_out *out);
 
+/* ---- proportion.c: performance triangles (4.4) ---- */
+
+struct bc_req_result {
+	double achieved_z, margin;          /* margin = achieved / required - 1 */
+	double efficiency_front, efficiency_rear;
+	enum bc_axle_id locks_first;
+	bool pass;
+};
+enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_requirement *r,
+				   struct bc_req_result *out);
+/* Smallest margin over the requirements and which one binds (NaN on bad input). */
+double bc_requirements_min_margin(const struct bc_vehicle *v, const struct bc_requirement *reqs, size_t n,
+				  size_t *binding);
+/* How far from "the front locks first" on every requirement with mu >= 0.5. */
+double bc_front_first_violation(const struct bc_vehicle *v, const struct bc_requirement *reqs, size_t n);
+
+/* ---- bc_opt.c: valve design with NLopt ---- */
+
+struct bc_opt_in {
+	const struct bc_requirement *reqs;
+	size_t nreqs;
+	double pressure_max_pa;  /* knee in [0, this] */
+	bool front_first;
+	bool free_gain_ratio;    /* also free the per-brake gain ratio G_rear / G_front */
+	double ratio_lo, ratio_hi;
+};
+
+struct bc_opt_out {
+	double knee_pa, slope, gain_ratio, rear_gain_m3, objective;
+	unsigned long evaluations;
+	const char *algorithm;
+	const char *detail;      /* NLopt's reason when BC_EOPT */
+};
+
+enum bc_status bc_opt_valve(const struct bc_vehicle *v, const struct bc_opt_in *in, struct bc_opt_out *out);
+
 /* ---- booster.c: pedal, booster, master cylinder (4.6) ---- */
 
 /* Booster input force at saturation, dp A_b / (B - 1); inf without a diaphragm. */

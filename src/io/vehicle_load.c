@@ -562,7 +562,8 @@ static int load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, stru
 static int load_requirements(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
 {
 	static const char *const keys[] = { "name", "load", "mu", "decel" };
-	const struct bc_ynode *n = bc_ytree_get(root, "requirements"), *c, *nm, *ld;
+	const struct bc_ynode *n = root->type == BC_Y_SEQ ? root : bc_ytree_get(root, "requirements");
+	const struct bc_ynode *c, *nm, *ld;
 	size_t cnt, i = 0;
 	double decel;
 	long idx;
@@ -652,6 +653,62 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 	return 0;
 }
 
+int bc_requirements_load_file(const char *path, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "requirements" };
+	struct bc_pos pos = { path, 0, 0 };
+	struct bc_ynode *tree;
+	FILE *f = fopen(path, "rb");
+	char *buf;
+	size_t len;
+	int rc = -1;
+
+	if (!f) {
+		bc_err_at(e, &pos, "cannot open: %s", strerror(errno));
+		return -1;
+	}
+	buf = malloc(BC_MAX_REQ_FILE + 1);
+	if (!buf) {
+		fclose(f);
+		bc_err_at(e, &pos, "out of memory");
+		return -1;
+	}
+	len = fread(buf, 1, BC_MAX_REQ_FILE + 1, f);
+	fclose(f);
+	if (len > BC_MAX_REQ_FILE) {
+		bc_err_at(e, &pos, "file too large for a requirement list");
+		free(buf);
+		return -1;
+	}
+	tree = bc_ytree_parse(buf, len, path, e);
+	free(buf);
+	if (!tree)
+		return -1;
+	if (tree->type == BC_Y_MAP && (check_keys(tree, "the requirement file", keys, 1, e) ||
+				       !bc_ytree_get(tree, "requirements"))) {
+		if (!bc_ytree_get(tree, "requirements"))
+			bc_err_at(e, &tree->pos, "missing key 'requirements'");
+		goto out;
+	}
+	if (tree->type == BC_Y_SCALAR) {
+		bc_err_at(e, &tree->pos, "requirement file: expected a list or a map, got a scalar");
+		goto out;
+	}
+	free(d->reqs);
+	d->reqs = NULL;
+	d->v.reqs = NULL;
+	d->v.nreqs = 0;
+	if (load_requirements(tree, d, e))
+		goto out;
+	/* the names point into the tree: keep it with the vehicle */
+	d->extra_tree = tree;
+	tree = NULL;
+	rc = 0;
+out:
+	bc_ytree_free(tree);
+	return rc;
+}
+
 long bc_vehicle_find_load(const struct bc_vehicle *v, const char *name)
 {
 	size_t i;
@@ -667,6 +724,7 @@ void bc_vehicle_doc_release(struct bc_vehicle_doc *d)
 	free(d->loads);
 	free(d->reqs);
 	bc_ytree_free(d->tree);
+	bc_ytree_free(d->extra_tree);
 	free(d->origin);
 	memset(d, 0, sizeof *d);
 }

@@ -8,6 +8,7 @@
 
 #define BC_MAX_LOADS 64
 #define BC_MAX_REQS 256
+#define BC_MAX_REQ_FILE (1u << 20)
 
 /* Owns the vehicle's arrays and the tree its names point into. */
 struct bc_vehicle_doc {
@@ -15,6 +16,7 @@ struct bc_vehicle_doc {
 	struct bc_load *loads;
 	struct bc_requirement *reqs;
 	struct bc_ynode *tree;
+	struct bc_ynode *extra_tree; /* a requirement file's, when one was read */
 	char *origin;           /* file name used in messages */
 	bool has_aero, has_requirements;
 };
@@ -26,6 +28,9 @@ int bc_vehicle_load_file(const char *path, const char *const *sets, size_t nsets
 int bc_vehicle_load_buffer(const char *buf, size_t len, const char *origin,
 			   const char *const *sets, size_t nsets, struct bc_vehicle_doc *d,
 			   struct bc_err *e);
+/* Replace the vehicle's requirements with those of a YAML file: a list, or a
+ * map with the key `requirements` (same schema as in a vehicle file). */
+int bc_requirements_load_file(const char *path, struct bc_vehicle_doc *d, struct bc_err *e);
 void bc_vehicle_doc_release(struct bc_vehicle_doc *d);
 /* Index of a load condition by name; -1 when absent. */
 long bc_vehicle_find_load(const struct bc_vehicle *v, const char *name);

@@ -198,6 +198,58 @@ jcheck size-ideal "$T/z2.json" standard_piston_diameter 0.032 1e-12
 expect_usage size-gain "size needs both axles from components" size vehicles/gillespie-car.yaml --front-share 0.7
 expect_usage size-mode "exactly one of --front-share and --ideal-at" size vehicles/surrey-fwd-car.yaml
 
+# ---- proportion: performance triangles and the NLopt fit ----
+bc proportion vehicles/gillespie-car.yaml -f json >"$T/pr.json"
+rc=$?
+[ $rc -eq 0 ] && ok || bad "proportion of the seed valve: exit $rc"
+jcheck prop "$T/pr.json" valve.knee 1999479.6 0.1                 # the file's 290 psi
+jstr prop "$T/pr.json" requirement_set fmvss105
+jcheck prop "$T/pr.json" requirements.2.required_z 0.248648 0.000001  # 8 ft/s^2 / g0
+jstr prop "$T/pr.json" pass true
+bc proportion vehicles/gillespie-car.yaml --straight -f json >"$T/ps.json"
+rc=$?
+[ $rc -eq 1 ] && ok || bad "proportion --straight: exit $rc, expected 1 (a requirement fails)"
+jstr prop-straight "$T/ps.json" pass false
+jstr prop-straight "$T/ps.json" valve.knee null
+jstr prop-straight "$T/ps.json" binding dry-lightly-loaded
+bc proportion vehicles/gillespie-car.yaml --knee 200psi --slope 0.5 -f json >"$T/pk.json" && ok || bad "proportion --knee --slope"
+jcheck prop-knee "$T/pk.json" valve.knee 1378951.46 0.01
+run_json prop-opt "$T/po.json" proportion vehicles/gillespie-car.yaml --optimize
+jstr prop-opt "$T/po.json" optimizer.algorithm "GN_DIRECT_L + LN_SBPLX"
+jcheck prop-opt "$T/po.json" min_margin "$($JGET "$T/po.json" optimizer.objective)" 1e-12
+v=$($JGET "$T/po.json" min_margin)
+near "$v" 0.144 0.01 && ok || bad "prop-opt min_margin $v"
+run_json prop-ff "$T/pf.json" proportion vehicles/gillespie-car.yaml --optimize --front-first
+bc proportion tests/proportion/no-valve-passes.yaml --optimize -f json >"$T/pn.json" 2>"$T/err"
+rc=$?
+[ $rc -eq 1 ] && grep -q "no design passes every requirement; best compromise shown, 'dry-gvwr' binds" "$T/err" && ok || bad "no-valve: exit $rc $(cat "$T/err")"
+jstr prop-none "$T/pn.json" requirement_set file
+bc proportion tests/proportion/no-valve-passes.yaml --optimize --also-gain-ratio --gain-ratio-range 0.3,1.5 -f json >"$T/pg.json" 2>/dev/null
+a=$($JGET "$T/pg.json" min_margin) b=$($JGET "$T/pn.json" min_margin)
+awk -v a="$a" -v b="$b" 'BEGIN { exit !(a >= b - 1e-9) }' && ok || bad "gain ratio made it worse: $a < $b"
+v=$($JGET "$T/pg.json" gain_ratio)
+awk -v g="$v" 'BEGIN { exit !(g >= 0.3 && g <= 1.5) }' && ok || bad "gain ratio $v outside 0.3,1.5"
+bc proportion vehicles/gillespie-car.yaml --requirements tests/requirements/wet-only.yaml -f json >"$T/pw.json" && ok || bad "--requirements FILE"
+jstr prop-file "$T/pw.json" requirements.1.name wet-lightly-loaded
+expect_usage prop-builtin "need load conditions named 'gvwr' and 'lightly_loaded'" proportion vehicles/surrey-fwd-car.yaml
+expect_usage prop-conflict "--optimize chooses the knee" proportion vehicles/gillespie-car.yaml --optimize --knee 2MPa
+expect_usage prop-ff "go with --optimize" proportion vehicles/gillespie-car.yaml --front-first
+expect_usage prop-req-missing "cannot open" proportion vehicles/gillespie-car.yaml --requirements nosuch.yaml
+expect_usage prop-req-load "no load condition named 'gvwr'" proportion vehicles/surrey-fwd-car.yaml --requirements tests/requirements/wet-only.yaml
+# the design-review script: a CSV row per vehicle, exit 1 when one cannot pass
+sh scripts/design-review.sh -b "$BC" -o "$T/review.csv" tests/proportion
+rc=$?
+[ $rc -eq 1 ] && ok || bad "design-review over tests/proportion: exit $rc, expected 1"
+[ "$(wc -l <"$T/review.csv")" -eq 3 ] && grep -q '^"tests/proportion/valve-essential.yaml",[0-9.e+-]*,[0-9.e+-]*,0.02[0-9]*,wet-gvwr,true' "$T/review.csv" && ok || bad "review.csv: $(cat "$T/review.csv")"
+mkdir "$T/pass" && cp vehicles/gillespie-car.yaml tests/proportion/valve-essential.yaml "$T/pass/"
+sh scripts/design-review.sh -b "$BC" "$T/pass" >"$T/review2.csv"
+rc=$?
+[ $rc -eq 0 ] && [ "$(grep -c ',true,' "$T/review2.csv")" -eq 2 ] && ok || bad "design-review all pass: exit $rc $(cat "$T/review2.csv")"
+cp tests/bad/nan.yaml "$T/pass/"
+sh scripts/design-review.sh -b "$BC" "$T/pass" >"$T/review3.csv"
+rc=$?
+[ $rc -eq 2 ] && grep -q 'nan.yaml",,,,,error' "$T/review3.csv" && ok || bad "design-review with a bad file: exit $rc"
+
 # ---- command line ----
 expect_usage unknown-cmd "unknown command 'stpo' (did you mean 'stop'?)" stpo vehicles/gillespie-car.yaml
 expect_usage no-speed "stop needs --speed" stop vehicles/gillespie-car.yaml --decel 0.5g

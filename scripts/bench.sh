@@ -1,0 +1,43 @@
+#!/bin/sh
+# make bench: how long the subcommands and the valve optimisation take.
+# Whole-command times are the median of N runs (process start included);
+# the optimizer's own wall time is what `proportion --optimize` reports.
+set -u
+BC=${1:-./brakecalc}
+N=${N:-21}
+
+now_ns() { date +%s%N; }
+
+median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
+
+bench() {
+	label=$1
+	shift
+	i=0
+	while [ $i -lt "$N" ]; do
+		t0=$(now_ns)
+		"$BC" "$@" >/dev/null 2>&1
+		t1=$(now_ns)
+		echo $(((t1 - t0) / 1000))
+		i=$((i + 1))
+	done | median | awk -v l="$label" '{ printf "%-58s %8.2f ms\n", l, $1 / 1000 }'
+}
+
+echo "brakecalc bench ($N runs each, median, whole process)"
+bench "show gillespie-car" show vehicles/gillespie-car.yaml
+bench "stop (aero, response ramp integrated)" stop vehicles/mining-truck.yaml --speed 25km/h --mu 0.5 --grade -9%
+bench "ideal, 25 rows, 2 lockup lines" ideal vehicles/surrey-fwd-car.yaml --mu 0.3,0.8
+bench "efficiency --vs-mu, 100000 rows" efficiency vehicles/surrey-fwd-car.yaml --vs-mu --mu-step 0.00002 --mu-max 2 -f csv
+bench "efficiency vs pressure, 100000 rows" efficiency vehicles/gillespie-car.yaml --pressure-step 0.07kPa --pressure-max 7MPa -f csv
+bench "booster, 101 rows" booster vehicles/surrey-fwd-car.yaml --target-decel 1g --pedal-force 290N --pedal-force-step 5N
+bench "proportion --optimize gillespie-car" proportion vehicles/gillespie-car.yaml --optimize
+bench "proportion --optimize --also-gain-ratio (3 variables)" proportion tests/proportion/no-valve-passes.yaml --optimize --also-gain-ratio
+echo
+echo "optimizer wall time as reported (median of $N):"
+for f in vehicles/gillespie-car.yaml tests/proportion/valve-essential.yaml tests/proportion/no-valve-passes.yaml; do
+	i=0
+	while [ $i -lt "$N" ]; do
+		"$BC" proportion "$f" --optimize -f json 2>/dev/null | awk '/"wall_time"/ { gsub(/,/, "", $2); print $2 * 1000 }'
+		i=$((i + 1))
+	done | median | awk -v l="$f" '{ printf "  %-56s %8.2f ms\n", l, $1 }'
+done

@@ -1,0 +1,76 @@
+/* Performance triangles (SPEC 4.4, Gillespie Fig 3.9): a requirement is
+ * (load, mu, required z); the installed curve meets it when the largest
+ * wheels-unlocked z on that mu at that load (efficiency x mu, 4.3) is at
+ * least the required z. */
+#include "bc_core.h"
+
+enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_requirement *r,
+				   struct bc_req_result *out)
+{
+	struct bc_mu_point p;
+	const struct bc_load *ld;
+
+	if (r->load >= v->nloads || !(r->z > 0) || !(r->mu >= 0))
+		return BC_EINVAL;
+	ld = &v->loads[r->load];
+	out->efficiency_front = out->efficiency_rear = BC_NAN;
+	if (r->mu > 0 && bc_efficiency_at_mu(v, ld, r->mu, &p) == BC_OK) {
+		out->achieved_z = p.z_max;
+		out->locks_first = p.limiting;
+		out->efficiency_front = p.efficiency_axle[BC_FRONT];
+		out->efficiency_rear = p.efficiency_axle[BC_REAR];
+	} else {
+		out->achieved_z = 0; /* nothing brakes on this surface */
+		out->locks_first = BC_FRONT;
+	}
+	out->margin = out->achieved_z / r->z - 1;
+	out->pass = out->achieved_z >= r->z;
+	return BC_OK;
+}
+
+double bc_requirements_min_margin(const struct bc_vehicle *v, const struct bc_requirement *reqs, size_t n,
+				  size_t *binding)
+{
+	double worst = BC_INF;
+	size_t i;
+
+	if (binding)
+		*binding = 0;
+	for (i = 0; i < n; i++) {
+		struct bc_req_result rr;
+
+		if (bc_requirement_eval(v, &reqs[i], &rr) != BC_OK)
+			return BC_NAN;
+		if (rr.margin < worst) {
+			worst = rr.margin;
+			if (binding)
+				*binding = i;
+		}
+	}
+	return worst;
+}
+
+/* Front-first violation: how far the rear is from locking later than the
+ * front, over the requirements with mu >= 0.5 (0 when satisfied). */
+double bc_front_first_violation(const struct bc_vehicle *v, const struct bc_requirement *reqs, size_t n)
+{
+	double worst = 0;
+	size_t i;
+
+	for (i = 0; i < n; i++) {
+		struct bc_req_result rr;
+		double ef, er;
+
+		if (!(reqs[i].mu >= 0.5) || bc_requirement_eval(v, &reqs[i], &rr) != BC_OK)
+			continue;
+		ef = rr.efficiency_front;
+		er = rr.efficiency_rear;
+		if (isnan(ef))
+			ef = BC_INF;
+		if (isnan(er))
+			continue; /* the rear cannot lock: front first holds */
+		if (ef > er && ef - er > worst)
+			worst = isfinite(ef) ? ef - er : 1.0;
+	}
+	return worst;
+}
