@@ -237,16 +237,18 @@ expect_usage prop-ff "go with --optimize" proportion vehicles/gillespie-car.yaml
 expect_usage prop-req-missing "cannot open" proportion vehicles/gillespie-car.yaml --requirements nosuch.yaml
 expect_usage prop-req-load "no load condition named 'gvwr'" proportion vehicles/surrey-fwd-car.yaml --requirements tests/requirements/wet-only.yaml
 # the design-review script: a CSV row per vehicle, exit 1 when one cannot pass
-sh scripts/design-review.sh -b "$BC" -o "$T/review.csv" tests/proportion
+printf '#!/bin/sh\nexec %s "$@"\n' "$BC" >"$T/bcwrap"
+chmod +x "$T/bcwrap"
+sh scripts/design-review.sh -b "$T/bcwrap" -o "$T/review.csv" tests/proportion
 rc=$?
 [ $rc -eq 1 ] && ok || bad "design-review over tests/proportion: exit $rc, expected 1"
 [ "$(wc -l <"$T/review.csv")" -eq 3 ] && grep -q '^"tests/proportion/valve-essential.yaml",[0-9.e+-]*,[0-9.e+-]*,0.02[0-9]*,wet-gvwr,true' "$T/review.csv" && ok || bad "review.csv: $(cat "$T/review.csv")"
 mkdir "$T/pass" && cp vehicles/gillespie-car.yaml tests/proportion/valve-essential.yaml "$T/pass/"
-sh scripts/design-review.sh -b "$BC" "$T/pass" >"$T/review2.csv"
+sh scripts/design-review.sh -b "$T/bcwrap" "$T/pass" >"$T/review2.csv"
 rc=$?
 [ $rc -eq 0 ] && [ "$(grep -c ',true,' "$T/review2.csv")" -eq 2 ] && ok || bad "design-review all pass: exit $rc $(cat "$T/review2.csv")"
 cp tests/bad/nan.yaml "$T/pass/"
-sh scripts/design-review.sh -b "$BC" "$T/pass" >"$T/review3.csv"
+sh scripts/design-review.sh -b "$T/bcwrap" "$T/pass" >"$T/review3.csv"
 rc=$?
 [ $rc -eq 2 ] && grep -q 'nan.yaml",,,,,error' "$T/review3.csv" && ok || bad "design-review with a bad file: exit $rc"
 
