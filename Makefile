@@ -33,6 +33,7 @@ UNIT_BIN := $(UNIT_SRC:tests/unit/%.c=$(B)/tests/%)
 BIN      ?= brakecalc
 
 .PHONY: all check-all check check-unit check-cli check-asan check-valgrind lint-core lint-man \
+        fuzz fuzz-smoke check-fuzz-replay \
         install deps bench clean
 
 all: $(BIN)
@@ -56,7 +57,7 @@ $(B)/tests/%: tests/unit/%.c tests/unit/bc_test.h $(B)/libbrakecalc.a
 	$(CC) $(BC_CFLAGS) $(CHECK_CFLAGS) $(CFLAGS) -Itests/unit $< -o $@ \
 	  $(B)/libbrakecalc.a $(BC_LIBS) $(CHECK_LIBS)
 
-check: lint-core lint-man check-unit check-cli
+check: lint-core lint-man check-unit check-cli check-fuzz-replay
 
 check-unit: $(UNIT_BIN)
 	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) ./$$t; done
@@ -68,16 +69,57 @@ $(B)/tests/jget: tests/cli/jget.c
 check-cli: $(BIN) $(B)/tests/jget
 	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" JGET=$(CURDIR)/$(B)/tests/jget sh tests/cli/run.sh
 
+# ---- fuzzing (issue: robustness) ----
+FUZZ_TARGETS := units vehicle cli
+FUZZ_CC      ?= clang
+FB           := build-fuzz
+FUZZ_SECONDS ?= 20
+FUZZ_FLAGS   := -fsanitize=address,undefined -fno-sanitize-recover=all -g -O1
+FUZZ_LIB_OBJ := $(LIB_SRC:%.c=$(FB)/%.o)
+
+# The regression corpus (every input that once crashed) and the seed corpus,
+# replayed through each target with the normal compiler by `make check`.
+REPLAY_BIN := $(FUZZ_TARGETS:%=$(B)/tests/replay_%)
+$(B)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(B)/libbrakecalc.a
+	@mkdir -p $(dir $@)
+	$(CC) $(BC_CFLAGS) $(CFLAGS) $(LDFLAGS) tests/fuzz/fuzz_$*.c tests/fuzz/replay.c -o $@ $(B)/libbrakecalc.a $(BC_LIBS)
+
+check-fuzz-replay: $(REPLAY_BIN)
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  files=$$(ls tests/fuzz/corpus/$$t/* tests/fuzz/regress/$$t/* 2>/dev/null || true); \
+	  printf '== fuzz replay %s: ' $$t; $(TEST_WRAP) ./$(B)/tests/replay_$$t $$files; done
+
+$(FB)/%.o: %.c $(wildcard src/*/*.h)
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(BC_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FB)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ)
+	$(FUZZ_CC) $(BC_CFLAGS) $(FUZZ_FLAGS) -fsanitize=fuzzer $^ -o $@ $(BC_LIBS)
+
+fuzz: $(FUZZ_TARGETS:%=$(FB)/fuzz_%)
+
+# Each target for FUZZ_SECONDS from the seed corpus (new inputs go to
+# build-fuzz/work, crashes to build-fuzz/crash-*).
+fuzz-smoke: fuzz
+	@set -e; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FB)/work/$$t; \
+	  echo "== fuzz $$t for $(FUZZ_SECONDS) s"; \
+	  ./$(FB)/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -artifact_prefix=$(FB)/crash-$$t- -print_final_stats=1 $(FB)/work/$$t tests/fuzz/corpus/$$t 2>&1 | \
+	    grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|==|SUMMARY|Done)' || true; \
+	  if ls $(FB)/crash-$$t-* >/dev/null 2>&1; then echo "fuzz $$t: crash found"; exit 1; fi; \
+	done
+
 # Same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 check-asan:
 	$(MAKE) B=build-asan BIN=build-asan/brakecalc \
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
-	  LDFLAGS="-fsanitize=address,undefined" check-unit check-cli
+	  LDFLAGS="-fsanitize=address,undefined" check-unit check-cli check-fuzz-replay
 
 # Same suite under valgrind (Check must not fork there).
 check-valgrind: $(BIN) $(UNIT_BIN)
 	CK_FORK=no $(MAKE) TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" \
-	  check-unit check-cli
+	  check-unit check-cli check-fuzz-replay
 
 # The physics core does no I/O, never exits and keeps no globals.
 lint-core:
@@ -107,4 +149,4 @@ deps:
 	@sh scripts/deps.sh
 
 clean:
-	rm -rf build build-asan brakecalc
+	rm -rf build build-asan build-fuzz brakecalc

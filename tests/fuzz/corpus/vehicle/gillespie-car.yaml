@@ -1,0 +1,24 @@
+# Gillespie, Fundamentals of Vehicle Dynamics, ch. 3, braking-efficiency example
+# (seeds/000: "Weights: Wf = 2210 lb, Wr = 1864 lb ... Front brake gain = 20 in-lb/psi,
+# Rear brake gain = 14 in-lb/psi, Proportioning valve design = 290/0.3").
+# The seed lost h, L and r in the OCR; h = 20.5 in, L = 108.5 in and r = 12.11 in
+# reproduce its efficiency table (100-700 psi).
+# The lightly_loaded condition is ASSUMED (driver only: 3300 lbf, 58 % front,
+# CG 1 in lower); the seed gives only the loaded vehicle.
+brakecalc: 1
+name: Gillespie ch.3 passenger car
+wheelbase: 108.5 in
+tire_radius: 12.11 in
+loads:
+  gvwr:
+    weight: 4074 lbf
+    front: 2210 lbf
+    cg_height: 20.5 in
+  lightly_loaded:
+    weight: 3300 lbf
+    front_fraction: 0.58
+    cg_height: 19.5 in
+brakes:
+  front: { count: 2, gain: 20 in*lbf/psi }
+  rear: { count: 2, gain: 14 in*lbf/psi }
+proportioning: { knee: 290 psi, slope: 0.3 }

@@ -1,0 +1,2 @@
+brakecalc: 1
+name: caf√(

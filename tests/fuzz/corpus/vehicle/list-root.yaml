@@ -1,0 +1,1 @@
+- brakecalc: 1

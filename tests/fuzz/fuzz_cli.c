@@ -1,0 +1,76 @@
+/* libFuzzer target: every subcommand's option parser and computation, run in
+ * process through bc_main with an argv built from the fuzz bytes:
+ *   byte 0: subcommand, byte 1: vehicle file, byte 2: output format,
+ *   the rest: arguments separated by newlines.
+ * The exit status must be 0, 1 or 2 and no NaN or inf may be printed. */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static int bad_number(const char *out)
+{
+	static const char *const pats[] = { ": nan", ": -nan", ": inf", ": -inf", ",nan", ",-nan", ",inf",
+					    ",-inf", " nan", " -nan", " inf\n", " -inf", "nan,", "inf," };
+	size_t i;
+
+	for (i = 0; i < sizeof pats / sizeof pats[0]; i++)
+		if (strstr(out, pats[i]))
+			return 1;
+	return 0;
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	static const char *const subs[] = { "show", "stop", "ideal", "efficiency", "proportion", "booster",
+					    "size", "help", "stpo" };
+	static const char *const files[] = { "vehicles/gillespie-car.yaml", "vehicles/surrey-fwd-car.yaml",
+					     "vehicles/mining-truck.yaml", "vehicles/gillespie-light-truck.yaml",
+					     "tests/proportion/no-valve-passes.yaml" };
+	static const char *const fmts[] = { "table", "csv", "json" };
+	char *argv[72], *buf, *p, *outbuf = NULL;
+	size_t outlen = 0;
+	int argc = 0, rc;
+	FILE *out, *err;
+
+	if (size < 3 || size > 2048)
+		return 0;
+	buf = malloc(size - 2);
+	if (!buf)
+		return 0;
+	memcpy(buf, data + 3, size - 3);
+	buf[size - 3] = '\0';
+	argv[argc++] = (char *)"brakecalc";
+	argv[argc++] = (char *)subs[data[0] % (sizeof subs / sizeof subs[0])];
+	argv[argc++] = (char *)files[data[1] % (sizeof files / sizeof files[0])];
+	argv[argc++] = (char *)"-f";
+	argv[argc++] = (char *)fmts[data[2] % 3];
+	for (p = buf; argc < 70;) {
+		char *nl = strchr(p, '\n');
+
+		argv[argc++] = p;
+		if (!nl)
+			break;
+		*nl = '\0';
+		p = nl + 1;
+	}
+	argv[argc] = NULL;
+	out = open_memstream(&outbuf, &outlen);
+	err = fopen("/dev/null", "w");
+	if (!out || !err)
+		abort();
+	rc = bc_main(argc, argv, out, err);
+	fclose(out);
+	fclose(err);
+	if (rc < 0 || rc > 2)
+		abort();
+	if (outbuf && bad_number(outbuf))
+		abort();
+	free(outbuf);
+	free(buf);
+	return 0;
+}
