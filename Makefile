@@ -38,8 +38,8 @@ BIN      ?= brakecalc
 
 all: $(BIN)
 
-# README's test command: everything, plain and instrumented.
-check-all: check check-asan check-valgrind
+# README's test command: everything, plain and instrumented, and a short fuzz run.
+check-all: check check-asan check-valgrind fuzz-smoke
 
 $(B)/%.o: %.c $(wildcard src/*/*.h)
 	@mkdir -p $(dir $@)
@@ -66,8 +66,14 @@ $(B)/tests/jget: tests/cli/jget.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c11 -O2 -Wall -Wextra -o $@ $<
 
-check-cli: $(BIN) $(B)/tests/jget
-	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" JGET=$(CURDIR)/$(B)/tests/jget sh tests/cli/run.sh
+$(B)/tests/peakmem: tests/cli/peakmem.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -o $@ $<
+
+check-cli: $(BIN) $(B)/tests/jget $(B)/tests/peakmem
+	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" JGET=$(CURDIR)/$(B)/tests/jget \
+	  PEAKMEM=$(CURDIR)/$(B)/tests/peakmem MEMCHECK=$(if $(TEST_WRAP)$(findstring sanitize,$(CFLAGS)),no,yes) \
+	  sh tests/cli/run.sh
 
 # ---- fuzzing (issue: robustness) ----
 FUZZ_TARGETS := units vehicle cli

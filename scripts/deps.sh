@@ -1,7 +1,8 @@
 #!/bin/sh
 # Install brakecalc's build and test dependencies from Debian's packages.
 # As root and with something missing: runs apt-get. Otherwise prints the line to run.
-pkgs="libyaml-dev libnlopt-dev check pkg-config mandoc valgrind"
+# build: libyaml-dev libnlopt-dev check pkg-config; tests only: mandoc valgrind clang (libFuzzer)
+pkgs="libyaml-dev libnlopt-dev check pkg-config mandoc valgrind clang libclang-rt-14-dev"
 missing=""
 for p in $pkgs; do
 	dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

@@ -190,9 +190,20 @@ enum bc_status bc_lock_pressure(const struct bc_vehicle *v, const struct bc_load
 {
 	struct lock_ctx c = { v, ld, axle, mu, 0.0 };
 
+	double ff, fr;
+	enum bc_status st;
+
 	if (!(mu >= 0) || axle == BC_NAXLES)
 		return BC_EINVAL;
-	return pl_root(&c, pa);
+	st = pl_root(&c, pa);
+	if (st != BC_OK || !(mu > 0))
+		return st;
+	/* An axle with no brake force "locks" only where its load vanishes (the
+	 * rear lifting off): that is not a lock. */
+	bc_forces_at_pressure(v, *pa, &ff, &fr);
+	if (!((axle == BC_FRONT ? ff : fr) > 0))
+		return BC_ENOROOT;
+	return BC_OK;
 }
 
 enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n, double *pa)

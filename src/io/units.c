@@ -300,7 +300,12 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 		return -1;
 	}
 	if (*p == '\0') {
-		*out = x; /* a bare number is in SI base units of the key's dimension */
+		/* a bare number is in SI base units of the key's dimension */
+		if (!(fabs(x) <= BC_QTY_MAX)) {
+			snprintf(why, whylen, "value out of range (magnitude over 1e15 in SI units): '%.40s'", s);
+			return -1;
+		}
+		*out = x;
 		return 0;
 	}
 	if (parse_units(p, mass_ctx, &got, &factor, why, whylen) != 0)
@@ -324,8 +329,8 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 			return -1;
 		}
 	}
-	if (!isfinite(x)) {
-		snprintf(why, whylen, "value out of range: '%.40s'", s);
+	if (!(fabs(x) <= BC_QTY_MAX)) {
+		snprintf(why, whylen, "value out of range (magnitude over 1e15 in SI units): '%.40s'", s);
 		return -1;
 	}
 	*out = x + 0.0;

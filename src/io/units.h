@@ -19,6 +19,10 @@ bool bc_dim_eq(struct bc_dim a, struct bc_dim b);
 /* "a length", "a pressure", ... or the exponents when the dimension has no name. */
 void bc_dim_name(struct bc_dim d, char *buf, size_t len);
 
+/* Largest magnitude accepted, in SI base units: keeps every product the models
+ * form (v^2 C, W h / L, ...) far from overflow. */
+#define BC_QTY_MAX 1e15
+
 enum bc_qflags {
 	BC_QF_WEIGHT_AS_MASS = 1, /* a mass key may be a weight: divided by g0 */
 	BC_QF_MASS_AS_WEIGHT = 2, /* a force (axle load) key may be a mass: times g0 */

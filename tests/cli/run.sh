@@ -287,6 +287,66 @@ bc show vehicles/gillespie-car.yaml >&- 2>"$T/err"
 rc=$?
 [ $rc -eq 2 ] && grep -q 'writing output failed' "$T/err" && ok || bad "closed stdout: exit $rc $(cat "$T/err")"
 
+# ---- hostile numbers: a documented result or a clear error, never nan/inf ----
+nonum() { # NAME ARGS...: exit 0/1, and no nan or inf anywhere in JSON, CSV or table
+	name=$1
+	shift
+	for fmt in json csv table; do
+		bc "$@" -f $fmt >"$T/o" 2>"$T/err"
+		rc=$?
+		if [ $rc -gt 1 ]; then bad "$name -f $fmt: exit $rc $(cat "$T/err")"; return; fi
+		if grep -qiE '(^|[ ,:])-?(nan|inf)' "$T/o"; then bad "$name -f $fmt printed nan/inf"; return; fi
+	done
+	ok
+}
+# mu h/L = 1 on the Gillespie car (h/L = 20.5/108.5): the front lockup line is null
+nonum mu-hl-1 ideal vehicles/gillespie-car.yaml --mu 5.2926829268292686
+bc ideal vehicles/gillespie-car.yaml --mu 5.2926829268292686 -f json >"$T/o"
+jstr mu-hl-1 "$T/o" lockup.0.front_intercept null
+nonum mu-hl-big efficiency vehicles/gillespie-car.yaml --vs-mu --mu-max 10 --mu-step 0.5
+# slope 0 with knee 0: the rear never brakes, the rear never locks (null), the front limits
+nonum slope0-knee0 efficiency vehicles/gillespie-car.yaml --vs-mu --set 'proportioning={knee: 0 psi, slope: 0}'
+bc efficiency vehicles/gillespie-car.yaml --vs-mu --set 'proportioning={knee: 0 psi, slope: 0}' -f json >"$T/o"
+jstr slope0 "$T/o" rows.3.efficiency_rear null
+jstr slope0 "$T/o" rows.3.limiting_axle front
+nonum slope0-pressure efficiency vehicles/gillespie-car.yaml --set 'proportioning={knee: 0 psi, slope: 0}'
+nonum slope0-prop proportion vehicles/gillespie-car.yaml --knee 0psi --slope 0
+nonum zero-gains efficiency vehicles/gillespie-car.yaml --vs-mu --set brakes.rear.gain=0 --set brakes.front.count=0
+nonum zero-speed stop vehicles/gillespie-car.yaml --speed 0 --decel 0.5g
+nonum huge stop vehicles/gillespie-car.yaml --speed 1e15 --decel 1e15
+nonum tiny stop vehicles/gillespie-car.yaml --speed 1e-300 --decel 1e-300
+nonum tiny-mass show vehicles/gillespie-car.yaml --set 'loads.gvwr={weight: 1e-300 N, front_fraction: 0.5, cg_height: 0.5 m}'
+nonum negzero stop vehicles/gillespie-car.yaml --speed -0 --decel 1g --grade -0
+nonum ramp-only stop vehicles/gillespie-car.yaml --speed 1mph --decel 0.1g --rise-time 1e6s
+nonum booster-sat booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=1.0000001
+expect_usage f0-zero "cannot stop" stop vehicles/gillespie-car.yaml --speed 50mph --force 0N
+expect_usage f0-zero-aero "cannot stop" stop vehicles/gillespie-light-truck.yaml --speed 50mph --force 0N
+expect_usage zero-radius "tire_radius must be > 0" show vehicles/gillespie-car.yaml --set tire_radius=0m
+expect_usage boost-1 "ratio must be > 1" booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=1
+expect_usage hex "hexadecimal" stop vehicles/gillespie-car.yaml --speed 0x10 --decel 1g
+expect_usage e400 "out of range" stop vehicles/gillespie-car.yaml --speed 1e400 --decel 1g
+expect_usage denormal "out of range" stop vehicles/gillespie-car.yaml --speed 1e-310mph --decel 1g
+expect_usage nan-opt "expected a number" stop vehicles/gillespie-car.yaml --speed nan --decel 1g
+expect_usage inf-opt "expected a number" stop vehicles/gillespie-car.yaml --speed inf --decel 1g
+expect_usage over-1e15 "magnitude over 1e15" stop vehicles/gillespie-car.yaml --speed 1e16 --decel 1g
+
+# ---- every option without its value ----
+for spec in "show:--load --set -f -u --format --units" \
+	"stop:--speed --final-speed --decel --force --pressure --pedal-force --mu --grade --clearance-time --rise-time" \
+	"ideal:--z-max --z-step --mu" "efficiency:--pressure-max --pressure-step --mu-max --mu-step" \
+	"proportion:--knee --slope --requirements --pressure-max --gain-ratio-range" \
+	"booster:--target-decel --pedal-force --pedal-force-max --pedal-force-step" \
+	"size:--front-share --ideal-at --standard-sizes"; do
+	cmd=${spec%%:*}
+	for o in ${spec#*:}; do
+		expect_usage "$cmd $o" "needs a value" $cmd vehicles/gillespie-car.yaml $o
+	done
+done
+# a closed pipe: `| head -1` ends quietly (SIGPIPE or exit 2 with one line), never a crash
+( bc efficiency vehicles/surrey-fwd-car.yaml --vs-mu --mu-step 0.0001 --mu-max 5 2>"$T/err"; echo $? >"$T/rc" ) | head -1 >/dev/null
+rc=$(cat "$T/rc")
+{ [ "$rc" -eq 141 ] || [ "$rc" -eq 2 ] || [ "$rc" -eq 0 ]; } && ! grep -qv 'writing output failed' "$T/err" && ok || bad "| head -1: exit $rc $(cat "$T/err")"
+
 # ---- bad vehicle files: exit 2, one line with file:line:col ----
 n=0
 while IFS='|' read -r file msg; do
@@ -314,6 +374,17 @@ awk 'BEGIN { print "brakecalc: 1"; for (i = 0; i < 100000; i++) printf "k%d: 1\n
 expect_usage keys "keys.yaml:2:1: unknown key 'k0'" show "$T/keys.yaml"
 awk 'BEGIN { printf "brakecalc: 1\nname: \""; for (i = 0; i < 5000000; i++) printf "x"; print "\"" }' >"$T/long.yaml"
 expect_usage long "value too long" show "$T/long.yaml"
+# bounded memory and time for the hostile files (plain build only)
+printf 'brakecalc: 1\na: &a ["x","x","x","x","x","x","x","x","x"]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: [*b,*b,*b,*b,*b,*b,*b,*b,*b]\n' >"$T/laughs.yaml"
+expect_usage billion-laughs "laughs.yaml:3:8: YAML aliases are not supported" show "$T/laughs.yaml"
+if [ "${MEMCHECK:-no}" = yes ]; then
+	for f in big deep keys long laughs garbage; do
+		"$PEAKMEM" $BC show "$T/$f.yaml" >/dev/null 2>"$T/pm"
+		set -- $(grep '^peakmem:' "$T/pm")
+		echo "  hostile $f.yaml: peak $2 KiB, $3 ms"
+		[ "$2" -lt 262144 ] && [ "$3" -lt 5000 ] && ok || bad "$f.yaml: peak $2 KiB, $3 ms"
+	done
+fi
 printf '\357\273\277brakecalc: 1\r\nwheelbase: 2.75 m\r\ntire_radius: 0.3 m\r\nloads:\r\n  l: { mass: 1000 kg, front_fraction: 0.5, cg_height: 0.5 m }\r\nbrakes:\r\n  front: { gain: 1e-4 }\r\n  rear: { gain: 1e-4 }\r\n' >"$T/bom.yaml"
 bc show "$T/bom.yaml" >/dev/null 2>&1 && ok || bad "BOM and CRLF file rejected"
 

@@ -143,6 +143,9 @@ START_TEST(errors)
 	bad("1e400", BC_DIM_NONE, "out of range");
 	bad("1e-400", BC_DIM_NONE, "out of range");
 	bad("1e308 km", BC_DIM_LENGTH, "out of range");
+	bad("1e16", BC_DIM_NONE, "magnitude over 1e15");
+	bad("2e12 km", BC_DIM_LENGTH, "magnitude over 1e15");
+	bad("1e-310", BC_DIM_NONE, "out of range"); /* a denormal */
 	bad(" 12 m", BC_DIM_LENGTH, "leading space");
 	bad("12 m ", BC_DIM_LENGTH, "trailing space");
 	bad("0x1p3", BC_DIM_NONE, "hexadecimal");
@@ -167,6 +170,7 @@ START_TEST(negative_zero_and_tiny)
 
 	ck_assert(!signbit(x));
 	ck_assert_double_eq_tol(q("1e-300", BC_DIM_NONE, 0), 1e-300, 1e-310);
+	ck_assert_double_eq_tol(q("1e15", BC_DIM_NONE, 0), 1e15, 1);
 }
 END_TEST
 
