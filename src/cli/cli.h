@@ -39,18 +39,19 @@ struct bc_optdef {
 	int id;
 };
 
-typedef int (*bc_opt_fn)(struct bc_cli *c, void *state, int id, const char *arg);
+/* Called for each command option with its id, its name ("--speed") and value. */
+typedef int (*bc_opt_fn)(struct bc_cli *c, void *state, int id, const char *opt, const char *arg);
 
 /* Parse argv (global and command options, one VEHICLE operand), then load the
- * vehicle and select the load. Returns 0, or -1 with c->e set. */
+ * vehicle and select the load. Every option but --set may be given once; the
+ * ids seen are recorded as bits in *seen. Returns 0, or -1 with c->e set. */
 int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
-		 bc_opt_fn on_opt, void *state);
+		 bc_opt_fn on_opt, void *state, unsigned *seen);
+#define BC_SEEN(seen, id) (((seen) >> (id)) & 1u)
 /* Option value as a quantity of a dimension; -1 with c->e naming the option. */
 int bc_cli_qty(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
 	       double *out);
 int bc_cli_num(struct bc_cli *c, const char *opt, const char *arg, double lo, double hi, double *out);
-/* Record that option id was given; -1 (with c->e) when it was given before. */
-int bc_cli_once(struct bc_cli *c, unsigned *seen, int id, const char *opt);
 /* Error naming a subcommand and the vehicle key it needs. */
 int bc_cli_needs(struct bc_cli *c, const char *cmd, const char *key);
 /* Steps of a sweep: i*step for i = from..n with the last <= max (1e-9 slack). */

@@ -28,8 +28,6 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 	switch (id) {
 	case G_FORMAT:
 		op.origin = "--format";
-		if (bc_cli_once(c, &c->seen_global, 0, "--format"))
-			return -1;
 		if (strcmp(arg, "table") == 0)
 			c->fmt = BC_FMT_TABLE;
 		else if (strcmp(arg, "csv") == 0)
@@ -43,8 +41,6 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 		return 0;
 	case G_UNITS:
 		op.origin = "--units";
-		if (bc_cli_once(c, &c->seen_global, 1, "--units"))
-			return -1;
 		if (strcmp(arg, "si") == 0)
 			c->units = BC_UNITS_SI;
 		else if (strcmp(arg, "us") == 0)
@@ -55,8 +51,6 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 		}
 		return 0;
 	case G_LOAD:
-		if (bc_cli_once(c, &c->seen_global, 2, "--load"))
-			return -1;
 		c->load_name = arg;
 		return 0;
 	case G_SET:
@@ -71,7 +65,7 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 	}
 }
 
-int bc_cli_once(struct bc_cli *c, unsigned *seen, int id, const char *opt)
+static int once(struct bc_cli *c, unsigned *seen, int id, const char *opt)
 {
 	unsigned bit = 1u << (id & 31);
 
@@ -113,11 +107,12 @@ static int select_load(struct bc_cli *c)
 }
 
 int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
-		 bc_opt_fn on_opt, void *state)
+		 bc_opt_fn on_opt, void *state, unsigned *seen)
 {
 	struct option lo[MAX_OPTS + 1];
 	size_t n = 0, i;
 	int ch;
+	char opt[48];
 
 	for (i = 0; i < NGLOBAL; i++, n++) {
 		lo[n].name = global_opts[i].name;
@@ -155,10 +150,11 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 				bc_err_set(&c->e, "unknown option '%.60s' (see --help)", argv[optind - 1]);
 			return -1;
 		}
+		snprintf(opt, sizeof opt, "--%s", opt_name(lo, ch));
 		if (ch >= G_FORMAT && ch <= G_VERSION) {
-			if (global_opt(c, ch, optarg))
+			if ((ch != G_SET && once(c, &c->seen_global, ch - G_FORMAT, opt)) || global_opt(c, ch, optarg))
 				return -1;
-		} else if (on_opt(c, state, ch, optarg)) {
+		} else if (once(c, seen, ch, opt) || on_opt(c, state, ch, opt, optarg)) {
 			return -1;
 		}
 	}

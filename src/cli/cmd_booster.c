@@ -18,14 +18,10 @@ struct booster_args {
 
 #define SEEN(a, id) ((a)->seen & (1u << (id)))
 
-static int booster_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int booster_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct booster_args *a = state;
-	char opt[32];
 
-	snprintf(opt, sizeof opt, "--%s", booster_opts[id - 1].name);
-	if (bc_cli_once(c, &a->seen, id, opt))
-		return -1;
 	switch (id) {
 	case O_TARGET: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->target);
 	case O_PEDAL: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal);
@@ -77,7 +73,7 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 
 	memset(&a, 0, sizeof a);
 	a.pedal_max = 500;
-	if (bc_cli_parse(c, argc, argv, booster_opts, sizeof booster_opts / sizeof booster_opts[0], booster_opt, &a))
+	if (bc_cli_parse(c, argc, argv, booster_opts, sizeof booster_opts / sizeof booster_opts[0], booster_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
 	if (!v->hyd.present)

@@ -15,19 +15,15 @@ struct eff_args {
 	double p_max, p_step, mu_max, mu_step;
 };
 
-static int eff_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
-	static const char *const names[] = { "", "--pressure-max", "--pressure-step", "--vs-mu",
-					     "--mu-max", "--mu-step" };
 	struct eff_args *a = state;
 
-	if (bc_cli_once(c, &a->seen, id, names[id]))
-		return -1;
 	switch (id) {
-	case O_PMAX: return bc_cli_qty(c, names[id], arg, BC_DIM_PRESSURE, 0, &a->p_max);
-	case O_PSTEP: return bc_cli_qty(c, names[id], arg, BC_DIM_PRESSURE, 0, &a->p_step);
-	case O_MUMAX: return bc_cli_num(c, names[id], arg, 1e-6, 10, &a->mu_max);
-	case O_MUSTEP: return bc_cli_num(c, names[id], arg, 1e-6, 10, &a->mu_step);
+	case O_PMAX: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_max);
+	case O_PSTEP: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_step);
+	case O_MUMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_max);
+	case O_MUSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_step);
 	default: return 0;
 	}
 }
@@ -124,7 +120,7 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 	memset(&a, 0, sizeof a);
 	a.mu_max = 1.0;
 	a.mu_step = 0.1;
-	if (bc_cli_parse(c, argc, argv, eff_opts, sizeof eff_opts / sizeof eff_opts[0], eff_opt, &a))
+	if (bc_cli_parse(c, argc, argv, eff_opts, sizeof eff_opts / sizeof eff_opts[0], eff_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	return SEEN(&a, O_VS_MU) ? vs_mu(c, &a) : vs_pressure(c, &a);
 }

@@ -45,16 +45,13 @@ static int parse_mu_list(struct bc_cli *c, const char *arg, struct ideal_args *a
 	return 0;
 }
 
-static int ideal_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int ideal_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct ideal_args *a = state;
-	static const char *const names[] = { "", "--z-max", "--z-step", "--mu", "--all-loads" };
 
-	if (bc_cli_once(c, &a->seen, id, names[id]))
-		return -1;
 	switch (id) {
-	case O_ZMAX: return bc_cli_num(c, "--z-max", arg, 1e-6, 10, &a->z_max);
-	case O_ZSTEP: return bc_cli_num(c, "--z-step", arg, 1e-6, 10, &a->z_step);
+	case O_ZMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_max);
+	case O_ZSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_step);
 	case O_MU: return parse_mu_list(c, arg, a);
 	default: return 0;
 	}
@@ -118,7 +115,7 @@ int cmd_ideal(struct bc_cli *c, int argc, char **argv)
 	memset(&a, 0, sizeof a);
 	a.z_max = 1.2;
 	a.z_step = 0.05;
-	if (bc_cli_parse(c, argc, argv, ideal_opts, sizeof ideal_opts / sizeof ideal_opts[0], ideal_opt, &a))
+	if (bc_cli_parse(c, argc, argv, ideal_opts, sizeof ideal_opts / sizeof ideal_opts[0], ideal_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	nrows = bc_cli_steps(c, a.z_step, a.z_max, "--z-step/--z-max");
 	if (nrows < 0)

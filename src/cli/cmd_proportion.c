@@ -21,14 +21,10 @@ struct prop_args {
 
 #define SEEN(a, id) ((a)->seen & (1u << (id)))
 
-static int prop_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int prop_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct prop_args *a = state;
-	char opt[32];
 
-	snprintf(opt, sizeof opt, "--%s", prop_opts[id - 1].name);
-	if (bc_cli_once(c, &a->seen, id, opt))
-		return -1;
 	switch (id) {
 	case O_KNEE:
 		if (bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->knee))
@@ -111,7 +107,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 	bool all_pass = true, front_first;
 
 	memset(&a, 0, sizeof a);
-	if (bc_cli_parse(c, argc, argv, prop_opts, sizeof prop_opts / sizeof prop_opts[0], prop_opt, &a))
+	if (bc_cli_parse(c, argc, argv, prop_opts, sizeof prop_opts / sizeof prop_opts[0], prop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	if (SEEN(&a, O_OPTIMIZE) && (SEEN(&a, O_KNEE) || SEEN(&a, O_SLOPE) || SEEN(&a, O_STRAIGHT))) {
 		bc_err_set(&c->e, "--optimize chooses the knee and slope: not with --knee, --slope or --straight");

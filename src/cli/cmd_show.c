@@ -1,11 +1,12 @@
 /* brakecalc show: the resolved vehicle, every derived value. */
 #include "cli.h"
 
-static int no_opts(struct bc_cli *c, void *state, int id, const char *arg)
+static int no_opts(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	(void)c;
 	(void)state;
 	(void)id;
+	(void)opt;
 	(void)arg;
 	return 0;
 }
@@ -29,8 +30,9 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 	const struct bc_vehicle *v;
 	const struct bc_hydraulics *h;
 	size_t i;
+	unsigned seen = 0;
 
-	if (bc_cli_parse(c, argc, argv, NULL, 0, no_opts, NULL))
+	if (bc_cli_parse(c, argc, argv, NULL, 0, no_opts, NULL, &seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
 	h = &v->hyd;

@@ -19,14 +19,11 @@ struct size_args {
 	size_t nsizes;
 };
 
-static int size_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int size_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct size_args *a = state;
-	char opt[32], buf[1024], *tok, *save = NULL;
+	char buf[1024], *tok, *save = NULL;
 
-	snprintf(opt, sizeof opt, "--%s", size_opts[id - 1].name);
-	if (bc_cli_once(c, &a->seen, id, opt))
-		return -1;
 	switch (id) {
 	case O_SHARE: return bc_cli_num(c, opt, arg, 1e-9, 1 - 1e-9, &a->share);
 	case O_IDEAL_AT: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->z);
@@ -78,7 +75,7 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 	size_t i;
 
 	memset(&a, 0, sizeof a);
-	if (bc_cli_parse(c, argc, argv, size_opts, sizeof size_opts / sizeof size_opts[0], size_opt, &a))
+	if (bc_cli_parse(c, argc, argv, size_opts, sizeof size_opts / sizeof size_opts[0], size_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
 	if (!(a.seen & (1u << O_SHARE)) == !(a.seen & (1u << O_IDEAL_AT))) {

@@ -28,12 +28,10 @@ static const char *const mode_names[] = {
 	[O_PEDAL] = "pedal-force", [O_MU] = "mu",
 };
 
-static int stop_opt(struct bc_cli *c, void *state, int id, const char *arg)
+static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct stop_args *a = state;
-	char opt[32];
 
-	snprintf(opt, sizeof opt, "--%s", stop_opts[id - 1].name);
 	if (id >= O_DECEL && id <= O_MU) {
 		if (a->mode) {
 			bc_err_set(&c->e, "--%s and --%s: give exactly one way to say how hard it brakes",
@@ -42,10 +40,8 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *arg)
 		}
 		a->mode = id;
 	}
-	if (bc_cli_once(c, &a->seen, id, opt))
-		return -1;
 	switch (id) {
-	case O_SPEED: return bc_cli_qty(c, "--speed", arg, BC_DIM_SPEED, 0, &a->speed);
+	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed);
 	case O_FINAL: return bc_cli_qty(c, "--final-speed", arg, BC_DIM_SPEED, 0, &a->final_speed);
 	case O_DECEL: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->value);
 	case O_FORCE: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
@@ -136,7 +132,7 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 
 	memset(&a, 0, sizeof a);
 	memset(&in, 0, sizeof in);
-	if (bc_cli_parse(c, argc, argv, stop_opts, sizeof stop_opts / sizeof stop_opts[0], stop_opt, &a))
+	if (bc_cli_parse(c, argc, argv, stop_opts, sizeof stop_opts / sizeof stop_opts[0], stop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
 	if (!SEEN(&a, O_SPEED)) {
