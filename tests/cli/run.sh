@@ -153,6 +153,23 @@ bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --pressure 5MPa -f json >"$
 F=$($JGET "$T/p.json" brake_force)
 bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --force "${F}N" -f json >"$T/f.json"
 jcheck modes "$T/f.json" distance "$($JGET "$T/p.json" distance)" 1e-9
+# --pedal-force is --pressure at the line pressure it makes; --mu is --force at z_max W
+bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --pedal-force 200N --set hydraulics.booster.ratio=2.96 -f json >"$T/pe.json"
+P=$(awk 'BEGIN { printf "%.17g", 200 * 5 * 2.96 / (3.14159265358979323846 * 0.0238 * 0.0238 / 4) }')
+bc stop vehicles/surrey-fwd-car.yaml --speed 100km/h --pressure "${P}Pa" -f json >"$T/pp.json"
+jcheck modes-pedal "$T/pe.json" distance "$($JGET "$T/pp.json" distance)" 1e-9
+bc stop vehicles/gillespie-car.yaml --speed 100km/h --mu 0.5 -f json >"$T/m5.json"
+F=$($JGET "$T/m5.json" brake_force)
+bc stop vehicles/gillespie-car.yaml --speed 100km/h --force "${F}N" -f json >"$T/m5f.json"
+jcheck modes-mu "$T/m5f.json" distance "$($JGET "$T/m5.json" distance)" 1e-9
+bc efficiency vehicles/gillespie-car.yaml --vs-mu -f json >"$T/mu.json"
+jcheck modes-mu "$T/m5.json" z "$($JGET "$T/mu.json" rows.4.z_max)" 1e-12
+# efficiency does not depend on the units of the file: gains and loads in SI
+bc efficiency vehicles/gillespie-car.yaml --vs-mu -f json --set brakes.front.gain=0.000327741278 \
+	--set brakes.rear.gain=0.0002294188946 --set loads.gvwr.weight=18122.0548605713 \
+	--set loads.gvwr.front=9830.5697697257 --set loads.gvwr.cg_height=0.5207 --set wheelbase=2.7559 \
+	--set tire_radius=0.307594 >"$T/musi.json"
+jcheck units-eff "$T/musi.json" rows.7.efficiency "$($JGET "$T/mu.json" rows.7.efficiency)" 1e-6
 # results do not depend on the units used on the command line
 bc stop vehicles/gillespie-light-truck.yaml --speed 96.56064km/h --force 8896.443230521N -f json >"$T/si.json"
 jcheck units "$T/si.json" distance "$($JGET "$T/st2.json" distance)" 1e-9
@@ -281,6 +298,10 @@ bc -f json show vehicles/gillespie-car.yaml >/dev/null && ok || bad "global opti
 # every subcommand of --help has a section in the man page
 for c in $(awk '/^subcommands:/ {f = 1; next} f && /^  [a-z]/ {print $1} /^$/ {f = 0}' "$T/h" 2>/dev/null; bc --help | awk '/^subcommands:/ {f=1; next} f && NF == 0 {f=0} f {print $1}'); do
 	grep -q "^\.SS $c\$" man/brakecalc.1 && ok || bad "man/brakecalc.1 has no '.SS $c'"
+done
+# every subcommand of --help is in the SYNOPSIS
+for c in $(bc --help | awk '/^subcommands:/ {f=1; next} f && NF == 0 {f=0} f && $1 != "help" {print $1}'); do
+	sed -n '/^\.SH SYNOPSIS/,/^\.SH DESCRIPTION/p' man/brakecalc.1 | grep -q "^\.B $c\$" && ok || bad "SYNOPSIS lacks $c"
 done
 # a closed stdout is an error, not a crash
 bc show vehicles/gillespie-car.yaml >&- 2>"$T/err"

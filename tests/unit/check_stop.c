@@ -3,6 +3,7 @@
 
 #include "bc_core.h"
 #include "bc_test.h"
+#include "vehicle_load.h"
 
 #define MPH 0.44704 /* m/s */
 #define FPS2 FOOT   /* ft/s^2 in m/s^2 */
@@ -164,6 +165,37 @@ START_TEST(per_axle_response)
 }
 END_TEST
 
+START_TEST(mining_truck_file)
+{
+	/* vehicles/mining-truck.yaml: per-axle response from seed 002 Table 12.
+	 * With the share of each axle's force the distance follows the moment
+	 * formula above; and it lies between the two single-axle extremes. */
+	struct bc_vehicle_doc d;
+	struct bc_err e;
+	struct bc_stop_in in = { 0 };
+	struct bc_stop_out o;
+	double m1 = 0, m2 = 0, v0 = 25 / 3.6, D;
+
+	ck_assert_msg(bc_vehicle_load_file("vehicles/mining-truck.yaml", NULL, 0, &d, &e) == 0, "%s", e.msg);
+	in.v0_mps = v0;
+	in.brake_force_n = 0.3 * bc_load_weight(&d.v.loads[0]);
+	in.front_share = 0.36;
+	for (int i = 0; i < 2; i++) {
+		const struct bc_response *r = &d.v.axle[i].response;
+		double sh = i == 0 ? 0.36 : 0.64, c = r->clearance_s, t = r->clearance_s + r->rise_s;
+
+		in.resp[i] = *r;
+		m1 += sh * (c + r->rise_s / 2);
+		m2 += sh * (t * t + t * c + c * c) / 3;
+	}
+	ck_assert_int_eq(bc_stop(&d.v, &d.v.loads[0], &in, &o), BC_OK);
+	D = o.deceleration_mps2;
+	ck_assert_double_eq_tol(o.response_time_s, 0.1039 + 1.0047, 1e-12); /* the later axle */
+	ck_assert_double_eq_tol(o.distance_m, v0 * v0 / (2 * D) + v0 * m1 - D * (m2 - m1 * m1) / 2, 1e-9);
+	bc_vehicle_doc_release(&d);
+}
+END_TEST
+
 START_TEST(stop_within_ramp)
 {
 	/* A slow stop that ends before the force is fully applied: v = v0 - D t^2/(2 t2). */
@@ -289,6 +321,7 @@ Suite *stop_suite(void)
 	tcase_add_test(t, ramp_exact_vs_standard);
 	tcase_add_test(t, seed002_eq13_14);
 	tcase_add_test(t, per_axle_response);
+	tcase_add_test(t, mining_truck_file);
 	tcase_add_test(t, stop_within_ramp);
 	tcase_add_test(t, stop_properties);
 	tcase_add_test(t, cannot_stop);
