@@ -60,7 +60,7 @@ $(B)/tests/%: tests/unit/%.c tests/unit/bc_test.h $(B)/libbrakecalc.a
 check: lint-core lint-man check-unit check-cli check-fuzz-replay
 
 check-unit: $(UNIT_BIN)
-	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) ./$$t; done
+	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) $$t; done
 
 $(B)/tests/jget: tests/cli/jget.c
 	@mkdir -p $(dir $@)
@@ -71,8 +71,8 @@ $(B)/tests/peakmem: tests/cli/peakmem.c
 	$(CC) -std=c11 -D_GNU_SOURCE -O2 -Wall -Wextra -o $@ $<
 
 check-cli: $(BIN) $(B)/tests/jget $(B)/tests/peakmem
-	@BRAKECALC="$(TEST_WRAP) $(CURDIR)/$(BIN)" JGET=$(CURDIR)/$(B)/tests/jget \
-	  PEAKMEM=$(CURDIR)/$(B)/tests/peakmem MEMCHECK=$(if $(TEST_WRAP)$(findstring sanitize,$(CFLAGS)),no,yes) \
+	@BRAKECALC="$(TEST_WRAP) $(abspath $(BIN))" JGET=$(abspath $(B))/tests/jget \
+	  PEAKMEM=$(abspath $(B))/tests/peakmem MEMCHECK=$(if $(TEST_WRAP)$(findstring sanitize,$(CFLAGS)),no,yes) \
 	  sh tests/cli/run.sh
 
 # ---- fuzzing (issue: robustness) ----
@@ -93,7 +93,7 @@ $(B)/tests/replay_%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c $(B)/libbrakecalc.a
 check-fuzz-replay: $(REPLAY_BIN)
 	@set -e; for t in $(FUZZ_TARGETS); do \
 	  files=$$(ls tests/fuzz/corpus/$$t/* tests/fuzz/regress/$$t/* 2>/dev/null || true); \
-	  printf '== fuzz replay %s: ' $$t; $(TEST_WRAP) ./$(B)/tests/replay_$$t $$files; done
+	  printf "== fuzz replay %s: " $$t; $(TEST_WRAP) $(B)/tests/replay_$$t $$files; done
 
 $(FB)/%.o: %.c $(wildcard src/*/*.h)
 	@mkdir -p $(dir $@)

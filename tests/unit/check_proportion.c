@@ -28,7 +28,7 @@ static double grid_best(const struct bc_vehicle *v0, const struct bc_requirement
 			int n, bool front_first)
 {
 	struct bc_vehicle v = *v0;
-	double best = -INFINITY;
+	double best = -BC_INF;
 
 	v.valve.present = true;
 	for (int i = 0; i <= n; i++)
