@@ -82,6 +82,9 @@ jstr show-mining "$T/m.json" response.per_axle true
 run_json set "$T/set.json" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=0.62m --set brakes.rear.gain=12in*lbf/psi
 jcheck set "$T/set.json" loads.0.cg_height 0.62 1e-15
 jcheck set "$T/set.json" axles.1.gain 0.000196645 1e-9
+run_json set-index "$T/si0.json" show tests/proportion/no-valve-passes.yaml --set requirements.0.mu=0.5
+jcheck set-index "$T/si0.json" requirements.0.mu 0.5 1e-15
+expect_usage set-index-past "list index 9 is past the end" show tests/proportion/no-valve-passes.yaml --set requirements.9.mu=0.5
 expect_usage set-range "cg_height must be > 0" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=-1m
 expect_usage set-dim "brakecalc: loads.gvwr.cg_height=3kg: cg_height: expected a length" show vehicles/gillespie-car.yaml --set loads.gvwr.cg_height=3kg
 
