@@ -109,6 +109,7 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 			   p.lock_pressure_pa[BC_FRONT]);
 		bc_out_num(d, row, "lock_pressure_rear", "Pa lock r", BC_Q_PRESSURE, 1,
 			   p.lock_pressure_pa[BC_REAR]);
+		bc_out_bool(d, row, "rear_liftoff", "lift-off", p.rear_liftoff);
 	}
 	return BC_EXIT_OK;
 }

@@ -105,8 +105,9 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 			return -1;
 		}
 		*fb = mp.z_max * bc_load_weight(ld);
-		bc_forces_at_pressure(v, mp.lock_pressure_pa[mp.limiting], &ff, &fr);
-		*limiting = mp.limiting == BC_FRONT ? "front" : "rear";
+		if (bc_pressure_for_force(v, *fb, &pa) == BC_OK)
+			bc_forces_at_pressure(v, pa, &ff, &fr);
+		*limiting = mp.rear_liftoff ? "rear (lift-off)" : mp.limiting == BC_FRONT ? "front" : "rear";
 		break;
 	default:
 		bc_err_set(&c->e, "say how hard it brakes: --decel, --force, --pressure, --pedal-force or --mu");

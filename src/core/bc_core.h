@@ -183,11 +183,12 @@ enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struc
 
 struct bc_mu_point {
 	double mu;
-	double lock_pressure_pa[BC_NAXLES]; /* NaN when that axle cannot lock */
-	double efficiency_axle[BC_NAXLES];  /* NaN when that axle cannot lock */
+	double lock_pressure_pa[BC_NAXLES]; /* NaN when that axle cannot lock (before lift-off) */
+	double efficiency_axle[BC_NAXLES];  /* NaN when that axle cannot lock (before lift-off) */
 	double efficiency;                  /* vehicle: the smaller */
 	double z_max;                       /* efficiency * mu */
 	enum bc_axle_id limiting;
+	bool rear_liftoff;                  /* no lock before the rear lifts off: z_max = a/h */
 };
 /* Lock pressure of one axle on mu along the installed curve, exact by segments. */
 enum bc_status bc_lock_pressure(const struct bc_vehicle *v, const struct bc_load *ld,

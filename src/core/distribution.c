@@ -221,22 +221,40 @@ enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n,
 enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
 				   double mu, struct bc_mu_point *out)
 {
-	double w = bc_load_weight(ld);
+	double w = bc_load_weight(ld), z_lift = ld->a_m / ld->h_m;
+	bool beyond_liftoff = false;
 	int i;
 
 	out->mu = mu;
+	out->rear_liftoff = false;
 	for (i = 0; i < BC_NAXLES; i++) {
-		double pa, ff, fr;
+		double pa, ff, fr, z;
 
 		out->lock_pressure_pa[i] = BC_NAN;
 		out->efficiency_axle[i] = BC_NAN;
 		if (bc_lock_pressure(v, ld, (enum bc_axle_id)i, mu, &pa) != BC_OK)
 			continue;
 		bc_forces_at_pressure(v, pa, &ff, &fr);
+		z = (ff + fr) / w;
+		if (z >= z_lift) {
+			/* the lock would come only after the rear has lifted off:
+			 * it does not happen (only the front can get there) */
+			beyond_liftoff = true;
+			continue;
+		}
 		out->lock_pressure_pa[i] = pa;
-		out->efficiency_axle[i] = (ff + fr) / w / mu;
+		out->efficiency_axle[i] = z / mu;
 	}
 	if (isnan(out->efficiency_axle[BC_FRONT]) && isnan(out->efficiency_axle[BC_REAR])) {
+		if (beyond_liftoff) {
+			/* Neither axle locks before the rear lifts off at z = a/h:
+			 * that is the limit (the unloaded rear wheels). */
+			out->rear_liftoff = true;
+			out->limiting = BC_REAR;
+			out->z_max = z_lift;
+			out->efficiency = z_lift / mu;
+			return BC_OK;
+		}
 		out->efficiency = out->z_max = BC_NAN;
 		out->limiting = BC_FRONT;
 		return BC_ENOROOT;

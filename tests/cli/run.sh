@@ -354,6 +354,13 @@ expect_usage nan-opt "expected a number" stop vehicles/gillespie-car.yaml --spee
 expect_usage inf-opt "expected a number" stop vehicles/gillespie-car.yaml --speed inf --decel 1g
 expect_usage over-1e15 "magnitude over 1e15" stop vehicles/gillespie-car.yaml --speed 1e16 --decel 1g
 
+# front brakes only and a high CG: the rear lifts off before the front locks
+bc efficiency tests/fuzz/regress/vehicle/front-only-liftoff.yaml --vs-mu --mu-max 1.5 -f json >"$T/lo.json"
+jstr liftoff "$T/lo.json" rows.13.rear_liftoff true
+jcheck liftoff "$T/lo.json" rows.13.z_max 0.81414 0.00001    # a/h = 1.2375/1.52
+jstr liftoff "$T/lo.json" rows.0.rear_liftoff false
+nonum liftoff-stop stop tests/fuzz/regress/vehicle/front-only-liftoff.yaml --speed 100km/h --mu 1.4
+
 # ---- every option without its value ----
 for spec in "show:--load --set -f -u --format --units" \
 	"stop:--speed --final-speed --decel --force --pressure --pedal-force --mu --grade --clearance-time --rise-time" \

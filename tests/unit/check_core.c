@@ -228,6 +228,28 @@ START_TEST(front_cannot_lock)
 }
 END_TEST
 
+START_TEST(front_only_liftoff)
+{
+	/* Found by the vehicle fuzzer: front brakes only, h/L = 0.55. On a
+	 * grippy surface the front would lock only at z = 2.5, far beyond the
+	 * rear lift-off at z = a/h = 0.814: the limit is the lift-off. */
+	struct bc_load ld;
+	struct bc_vehicle v = share_car(&ld, 1635, 0.55, 1.52, 2.75, 1.0);
+	struct bc_mu_point p;
+
+	ck_assert_int_eq(bc_efficiency_at_mu(&v, &ld, 1.3, &p), BC_OK);
+	ck_assert(p.rear_liftoff);
+	ck_assert_int_eq(p.limiting, BC_REAR);
+	ck_assert_double_eq_tol(p.z_max, ld.a_m / ld.h_m, 1e-15);
+	ck_assert(isnan(p.efficiency_axle[BC_FRONT]));
+	ck_assert(p.z_max <= 1.3);
+	/* on a slippery surface the front locks first, well before lift-off */
+	ck_assert_int_eq(bc_efficiency_at_mu(&v, &ld, 0.3, &p), BC_OK);
+	ck_assert(!p.rear_liftoff);
+	ck_assert_double_eq_tol(p.efficiency_axle[BC_FRONT], bc_fixed_share_eff_front(&ld, 2.75, 1.0, 0.3), 1e-12);
+}
+END_TEST
+
 START_TEST(lockup_lines_meet_at_ideal)
 {
 	struct bc_lockup lk;
@@ -336,6 +358,7 @@ Suite *core_suite(void)
 	tcase_add_test(t, efficiency_properties);
 	tcase_add_test(t, lock_pressure_knee_boundary);
 	tcase_add_test(t, front_cannot_lock);
+	tcase_add_test(t, front_only_liftoff);
 	tcase_add_test(t, lockup_lines_meet_at_ideal);
 	tcase_add_test(t, ideal_liftoff);
 	tcase_add_test(t, disc_and_drum_gains);
