@@ -114,7 +114,8 @@ fuzz-smoke: fuzz
 	    -artifact_prefix=$(FB)/crash-$$t- -print_final_stats=1 $(FB)/work/$$t tests/fuzz/corpus/$$t 2>&1 | \
 	    grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|==|SUMMARY|Done)' || true; \
 	  if ls $(FB)/crash-$$t-* >/dev/null 2>&1; then echo "fuzz $$t: crash found"; exit 1; fi; \
-	done
+	done; \
+	echo "fuzz-smoke: $(words $(FUZZ_TARGETS)) passed, 0 failed"
 
 # Same suite under AddressSanitizer and UndefinedBehaviorSanitizer.
 check-asan:
