@@ -104,6 +104,8 @@ $(FB)/fuzz_%: tests/fuzz/fuzz_%.c $(FUZZ_LIB_OBJ)
 
 fuzz: $(FUZZ_TARGETS:%=$(FB)/fuzz_%)
 
+.SECONDARY: $(FUZZ_LIB_OBJ)
+
 # Each target for FUZZ_SECONDS from the seed corpus (new inputs go to
 # build-fuzz/work, crashes to build-fuzz/crash-*).
 fuzz-smoke: fuzz
