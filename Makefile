@@ -57,7 +57,7 @@ $(B)/tests/%: tests/unit/%.c tests/unit/bc_test.h $(B)/libbrakecalc.a
 	$(CC) $(BC_CFLAGS) $(CHECK_CFLAGS) $(CFLAGS) -Itests/unit $< -o $@ \
 	  $(B)/libbrakecalc.a $(BC_LIBS) $(CHECK_LIBS)
 
-check: lint-core lint-man check-unit check-cli check-fuzz-replay
+check: lint-core lint-man check-unit check-fuzz-replay check-cli
 
 check-unit: $(UNIT_BIN)
 	@set -e; for t in $(UNIT_BIN); do echo "== $$t"; $(TEST_WRAP) $$t; done
@@ -123,12 +123,12 @@ fuzz-smoke: fuzz
 check-asan:
 	$(MAKE) B=build-asan BIN=build-asan/brakecalc \
 	  CFLAGS="-O1 -g -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
-	  LDFLAGS="-fsanitize=address,undefined" check-unit check-cli check-fuzz-replay
+	  LDFLAGS="-fsanitize=address,undefined" check-unit check-fuzz-replay check-cli
 
 # Same suite under valgrind (Check must not fork there).
 check-valgrind: $(BIN) $(UNIT_BIN)
 	CK_FORK=no $(MAKE) TEST_WRAP="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite" \
-	  check-unit check-cli check-fuzz-replay
+	  check-unit check-fuzz-replay check-cli
 
 # The physics core does no I/O, never exits and keeps no globals.
 lint-core:
