@@ -22,10 +22,12 @@ static void exercise(const struct bc_vehicle *v)
 		struct bc_stop_in in = { 0 };
 		struct bc_stop_out so;
 		double mu, p;
+		int k;
 
 		if (!(ld->a_m > 0 && ld->b_m > 0 && ld->h_m > 0))
 			abort(); /* the loader resolved the geometry */
-		for (mu = 0.1; mu < 1.6; mu += 0.3) {
+		for (k = 0; k < 5; k++) {
+			mu = 0.1 + 0.3 * k;
 			if (bc_efficiency_at_mu(v, ld, mu, &mp) == BC_OK && !(mp.z_max <= mu * (1 + 1e-9)))
 				abort(); /* wheels unlocked: z <= mu */
 			bc_lockup_lines(ld, v->wheelbase_m, mu, &lk);
