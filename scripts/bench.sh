@@ -23,7 +23,12 @@ bench() {
 	done | median | awk -v l="$label" '{ printf "%-58s %8.2f ms\n", l, $1 / 1000 }'
 }
 
-echo "brakecalc bench ($N runs each, median, whole process)"
+echo "brakecalc bench ($N runs each, median, whole process; the first row is the"
+echo "cost of starting any process here, included in every other row)"
+BC_SAVE=$BC
+BC=true
+bench "baseline: /bin/true" x
+BC=$BC_SAVE
 bench "show gillespie-car" show vehicles/gillespie-car.yaml
 bench "stop (aero, response ramp integrated)" stop vehicles/mining-truck.yaml --speed 25km/h --mu 0.5 --grade -9%
 bench "ideal, 25 rows, 2 lockup lines" ideal vehicles/surrey-fwd-car.yaml --mu 0.3,0.8
