@@ -19,7 +19,6 @@ static const struct bc_optdef stop_opts[] = {
 struct stop_args {
 	unsigned seen;
 	int mode; /* O_DECEL .. O_MU */
-	const char *mode_opt;
 	double speed, final_speed, value, grade, clearance, rise;
 };
 
@@ -42,15 +41,15 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	}
 	switch (id) {
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed);
-	case O_FINAL: return bc_cli_qty(c, "--final-speed", arg, BC_DIM_SPEED, 0, &a->final_speed);
+	case O_FINAL: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->final_speed);
 	case O_DECEL: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->value);
 	case O_FORCE: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
 	case O_PRESSURE: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->value);
 	case O_PEDAL: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
 	case O_MU: return bc_cli_num(c, opt, arg, 0, 10, &a->value);
-	case O_GRADE: return bc_cli_qty(c, "--grade", arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
-	case O_CLEARANCE: return bc_cli_qty(c, "--clearance-time", arg, BC_DIM_TIME, 0, &a->clearance);
-	case O_RISE: return bc_cli_qty(c, "--rise-time", arg, BC_DIM_TIME, 0, &a->rise);
+	case O_GRADE: return bc_cli_qty(c, opt, arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
+	case O_CLEARANCE: return bc_cli_qty(c, opt, arg, BC_DIM_TIME, 0, &a->clearance);
+	case O_RISE: return bc_cli_qty(c, opt, arg, BC_DIM_TIME, 0, &a->rise);
 	default: return 0;
 	}
 }
@@ -138,6 +137,10 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	v = &c->vdoc.v;
 	if (!SEEN(&a, O_SPEED)) {
 		bc_err_set(&c->e, "stop needs --speed");
+		return BC_EXIT_USAGE;
+	}
+	if (!(a.speed >= 0) || !(a.final_speed >= 0) || !(a.clearance >= 0) || !(a.rise >= 0)) {
+		bc_err_set(&c->e, "--speed, --final-speed, --clearance-time and --rise-time must be >= 0");
 		return BC_EXIT_USAGE;
 	}
 	if (a.final_speed > a.speed) {

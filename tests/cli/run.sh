@@ -343,6 +343,8 @@ nonum tiny-mass show vehicles/gillespie-car.yaml --set 'loads.gvwr={weight: 1e-3
 nonum negzero stop vehicles/gillespie-car.yaml --speed -0 --decel 1g --grade -0
 nonum ramp-only stop vehicles/gillespie-car.yaml --speed 1mph --decel 0.1g --rise-time 1e6s
 nonum booster-sat booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=1.0000001
+expect_usage neg-speed "must be >= 0" stop vehicles/gillespie-car.yaml --speed -5mph --decel 1g
+expect_usage neg-rise "must be >= 0" stop vehicles/gillespie-car.yaml --speed 5mph --decel 1g --rise-time -1s
 expect_usage f0-zero "cannot stop" stop vehicles/gillespie-car.yaml --speed 50mph --force 0N
 expect_usage f0-zero-aero "cannot stop" stop vehicles/gillespie-light-truck.yaml --speed 50mph --force 0N
 expect_usage zero-radius "tire_radius must be > 0" show vehicles/gillespie-car.yaml --set tire_radius=0m
