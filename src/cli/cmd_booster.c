@@ -83,6 +83,10 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--target-decel needs --pedal-force (the force at which to reach it)");
 		return BC_EXIT_USAGE;
 	}
+	if (SEEN(&a, O_PEDAL) && !(a.pedal > 0)) {
+		bc_err_set(&c->e, "--pedal-force must be > 0");
+		return BC_EXIT_USAGE;
+	}
 	if (SEEN(&a, O_TARGET)) {
 		if (!(a.target > 0) || !(a.pedal > 0)) {
 			bc_err_set(&c->e, "--target-decel and --pedal-force must be > 0");

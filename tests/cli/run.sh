@@ -206,6 +206,7 @@ run_json booster-file "$T/b2.json" booster vehicles/surrey-fwd-car.yaml --set hy
 jcheck booster-file "$T/b2.json" pressure_per_pedal_force 33267.3 0.1   # Surrey eq 22
 jcheck booster-file "$T/b2.json" decel_per_pedal_force 0.0338 0.00005   # Surrey eq 21
 jcheck booster-file "$T/b2.json" rows.2.pedal_travel 0.018695 0.000005   # 50 N; the seed's table says 0.018297
+expect_usage booster-neg "--pedal-force must be > 0" booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=3 --pedal-force -5N
 expect_usage booster-needs-ratio "booster needs 'hydraulics.booster.ratio'" booster vehicles/surrey-fwd-car.yaml
 expect_usage booster-needs-hyd "needs 'hydraulics'" booster vehicles/gillespie-car.yaml
 expect_usage booster-ratio-1 "ratio must be > 1" booster vehicles/surrey-fwd-car.yaml --set hydraulics.booster.ratio=1
