@@ -47,7 +47,8 @@ typedef int (*bc_opt_fn)(struct bc_cli *c, void *state, int id, const char *opt,
  * ids seen are recorded as bits in *seen. Returns 0, or -1 with c->e set. */
 int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
 		 bc_opt_fn on_opt, void *state, unsigned *seen);
-#define BC_SEEN(seen, id) (((seen) >> (id)) & 1u)
+/* Was option id given? args points to a struct with an `unsigned seen` member. */
+#define BC_SEEN(args, id) ((((args)->seen) >> (id)) & 1u)
 /* Option value as a quantity of a dimension; -1 with c->e naming the option. */
 int bc_cli_qty(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
 	       double *out);

@@ -16,8 +16,6 @@ struct booster_args {
 	double target, pedal, pedal_max, pedal_step;
 };
 
-#define SEEN(a, id) ((a)->seen & (1u << (id)))
-
 static int booster_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct booster_args *a = state;
@@ -79,15 +77,15 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 	if (!v->hyd.present)
 		return bc_cli_needs(c, "booster", "hydraulics");
 	h = v->hyd;
-	if (SEEN(&a, O_TARGET) != SEEN(&a, O_PEDAL) && !SEEN(&a, O_PEDAL)) {
+	if (BC_SEEN(&a, O_TARGET) != BC_SEEN(&a, O_PEDAL) && !BC_SEEN(&a, O_PEDAL)) {
 		bc_err_set(&c->e, "--target-decel needs --pedal-force (the force at which to reach it)");
 		return BC_EXIT_USAGE;
 	}
-	if (SEEN(&a, O_PEDAL) && !(a.pedal > 0)) {
+	if (BC_SEEN(&a, O_PEDAL) && !(a.pedal > 0)) {
 		bc_err_set(&c->e, "--pedal-force must be > 0");
 		return BC_EXIT_USAGE;
 	}
-	if (SEEN(&a, O_TARGET)) {
+	if (BC_SEEN(&a, O_TARGET)) {
 		if (!(a.target > 0) || !(a.pedal > 0)) {
 			bc_err_set(&c->e, "--target-decel and --pedal-force must be > 0");
 			return BC_EXIT_USAGE;
@@ -120,7 +118,7 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--pedal-force-max must be > 0");
 		return BC_EXIT_USAGE;
 	}
-	if (!SEEN(&a, O_PEDAL_STEP))
+	if (!BC_SEEN(&a, O_PEDAL_STEP))
 		a.pedal_step = a.pedal_max / 20;
 	n = bc_cli_steps(c, a.pedal_step, a.pedal_max, "--pedal-force-step/--pedal-force-max");
 	if (n < 0)
@@ -147,13 +145,13 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 	bc_out_num(d, r, "saturation_input_force", "Saturation: booster input force", BC_Q_FORCE, 1, sat_in);
 	bc_out_num(d, r, "saturation_pedal_force", "Saturation: pedal force", BC_Q_FORCE, 1, sat_pedal);
 	bc_out_num(d, r, "saturation_z", "Saturation: deceleration", BC_Q_Z, 4, sat_z);
-	if (SEEN(&a, O_PEDAL)) {
+	if (BC_SEEN(&a, O_PEDAL)) {
 		double z_at = decel_at(v, c->load, &h, a.pedal, NULL) / BC_G0;
 		bool beyond = isfinite(sat_pedal) && a.pedal > sat_pedal;
 
 		bc_out_num(d, r, "z_at_pedal_force", "Deceleration at that pedal force", BC_Q_Z, 4, z_at);
 		bc_out_bool(d, r, "beyond_saturation", "Pedal force beyond saturation", beyond);
-		if (SEEN(&a, O_TARGET)) {
+		if (BC_SEEN(&a, O_TARGET)) {
 			double p_need, f_need = BC_NAN;
 
 			if (bc_pressure_for_force(v, a.target / BC_G0 * bc_load_weight(c->load), &p_need) == BC_OK)

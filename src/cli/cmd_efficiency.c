@@ -28,8 +28,6 @@ static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	}
 }
 
-#define SEEN(a, id) ((a)->seen & (1u << (id)))
-
 static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 {
 	const struct bc_vehicle *v = &c->vdoc.v;
@@ -37,18 +35,18 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 	struct bc_onode *arr;
 	long n, i;
 
-	if (SEEN(a, O_MUMAX) || SEEN(a, O_MUSTEP)) {
+	if (BC_SEEN(a, O_MUMAX) || BC_SEEN(a, O_MUSTEP)) {
 		bc_err_set(&c->e, "--mu-max and --mu-step go with --vs-mu");
 		return BC_EXIT_USAGE;
 	}
-	if (!SEEN(a, O_PMAX)) {
+	if (!BC_SEEN(a, O_PMAX)) {
 		a->p_max = bc_pressure_both_locked(v, c->load);
 		if (!(a->p_max > 0) || !isfinite(a->p_max)) {
 			bc_err_set(&c->e, "efficiency: the brakes never lock; give --pressure-max");
 			return BC_EXIT_USAGE;
 		}
 	}
-	if (!SEEN(a, O_PSTEP))
+	if (!BC_SEEN(a, O_PSTEP))
 		a->p_step = a->p_max / 20;
 	n = bc_cli_steps(c, a->p_step, a->p_max, "--pressure-step/--pressure-max");
 	if (n < 0)
@@ -83,7 +81,7 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 	struct bc_onode *arr;
 	long n, i;
 
-	if (SEEN(a, O_PMAX) || SEEN(a, O_PSTEP)) {
+	if (BC_SEEN(a, O_PMAX) || BC_SEEN(a, O_PSTEP)) {
 		bc_err_set(&c->e, "--pressure-max and --pressure-step do not go with --vs-mu");
 		return BC_EXIT_USAGE;
 	}
@@ -123,5 +121,5 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 	a.mu_step = 0.1;
 	if (bc_cli_parse(c, argc, argv, eff_opts, sizeof eff_opts / sizeof eff_opts[0], eff_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
-	return SEEN(&a, O_VS_MU) ? vs_mu(c, &a) : vs_pressure(c, &a);
+	return BC_SEEN(&a, O_VS_MU) ? vs_mu(c, &a) : vs_pressure(c, &a);
 }

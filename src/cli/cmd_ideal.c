@@ -120,7 +120,7 @@ int cmd_ideal(struct bc_cli *c, int argc, char **argv)
 	nrows = bc_cli_steps(c, a.z_step, a.z_max, "--z-step/--z-max");
 	if (nrows < 0)
 		return BC_EXIT_USAGE;
-	if (!(a.seen & (1u << O_ALL))) {
+	if (!BC_SEEN(&a, O_ALL)) {
 		ideal_load(c, &a, c->load, &d->root, nrows);
 	} else {
 		struct bc_onode *arr = bc_out_arr(d, &d->root, "loads", "Load conditions");

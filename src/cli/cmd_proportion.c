@@ -19,8 +19,6 @@ struct prop_args {
 	const char *reqs;
 };
 
-#define SEEN(a, id) ((a)->seen & (1u << (id)))
-
 static int prop_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct prop_args *a = state;
@@ -109,19 +107,19 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 	memset(&a, 0, sizeof a);
 	if (bc_cli_parse(c, argc, argv, prop_opts, sizeof prop_opts / sizeof prop_opts[0], prop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
-	if (SEEN(&a, O_OPTIMIZE) && (SEEN(&a, O_KNEE) || SEEN(&a, O_SLOPE) || SEEN(&a, O_STRAIGHT))) {
+	if (BC_SEEN(&a, O_OPTIMIZE) && (BC_SEEN(&a, O_KNEE) || BC_SEEN(&a, O_SLOPE) || BC_SEEN(&a, O_STRAIGHT))) {
 		bc_err_set(&c->e, "--optimize chooses the knee and slope: not with --knee, --slope or --straight");
 		return BC_EXIT_USAGE;
 	}
-	if (SEEN(&a, O_STRAIGHT) && (SEEN(&a, O_KNEE) || SEEN(&a, O_SLOPE))) {
+	if (BC_SEEN(&a, O_STRAIGHT) && (BC_SEEN(&a, O_KNEE) || BC_SEEN(&a, O_SLOPE))) {
 		bc_err_set(&c->e, "--straight means no valve: not with --knee or --slope");
 		return BC_EXIT_USAGE;
 	}
-	if ((SEEN(&a, O_FRONT_FIRST) || SEEN(&a, O_GAIN) || SEEN(&a, O_GAIN_RANGE)) && !SEEN(&a, O_OPTIMIZE)) {
+	if ((BC_SEEN(&a, O_FRONT_FIRST) || BC_SEEN(&a, O_GAIN) || BC_SEEN(&a, O_GAIN_RANGE)) && !BC_SEEN(&a, O_OPTIMIZE)) {
 		bc_err_set(&c->e, "--front-first, --also-gain-ratio and --gain-ratio-range go with --optimize");
 		return BC_EXIT_USAGE;
 	}
-	if (SEEN(&a, O_GAIN_RANGE) && !SEEN(&a, O_GAIN)) {
+	if (BC_SEEN(&a, O_GAIN_RANGE) && !BC_SEEN(&a, O_GAIN)) {
 		bc_err_set(&c->e, "--gain-ratio-range goes with --also-gain-ratio");
 		return BC_EXIT_USAGE;
 	}
@@ -148,7 +146,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 		return BC_EXIT_USAGE;
 	}
 	v = c->vdoc.v;
-	if (!SEEN(&a, O_PMAX)) {
+	if (!BC_SEEN(&a, O_PMAX)) {
 		struct bc_vehicle straight = v;
 
 		/* default knee range: up to the pressure at which both axles of
@@ -165,28 +163,28 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 			return BC_EXIT_USAGE;
 		}
 	}
-	if (SEEN(&a, O_STRAIGHT)) {
+	if (BC_SEEN(&a, O_STRAIGHT)) {
 		v.valve.present = false;
-	} else if (SEEN(&a, O_KNEE) || SEEN(&a, O_SLOPE)) {
-		if ((!SEEN(&a, O_KNEE) || !SEEN(&a, O_SLOPE)) && !v.valve.present) {
+	} else if (BC_SEEN(&a, O_KNEE) || BC_SEEN(&a, O_SLOPE)) {
+		if ((!BC_SEEN(&a, O_KNEE) || !BC_SEEN(&a, O_SLOPE)) && !v.valve.present) {
 			bc_err_set(&c->e, "give both --knee and --slope (the file has no proportioning valve)");
 			return BC_EXIT_USAGE;
 		}
 		v.valve.present = true;
-		if (SEEN(&a, O_KNEE))
+		if (BC_SEEN(&a, O_KNEE))
 			v.valve.knee_pa = a.knee;
-		if (SEEN(&a, O_SLOPE))
+		if (BC_SEEN(&a, O_SLOPE))
 			v.valve.slope = a.slope;
-	} else if (SEEN(&a, O_OPTIMIZE)) {
-		struct bc_opt_in in = { reqs, nreqs, a.pmax, SEEN(&a, O_FRONT_FIRST) != 0, SEEN(&a, O_GAIN) != 0,
+	} else if (BC_SEEN(&a, O_OPTIMIZE)) {
+		struct bc_opt_in in = { reqs, nreqs, a.pmax, BC_SEEN(&a, O_FRONT_FIRST) != 0, BC_SEEN(&a, O_GAIN) != 0,
 					0, 0 };
 		enum bc_status st;
 
 		if (in.free_gain_ratio) {
 			double r0 = v.axle[BC_REAR].gain_m3 / v.axle[BC_FRONT].gain_m3;
 
-			in.ratio_lo = SEEN(&a, O_GAIN_RANGE) ? a.ratio_lo : 0.5 * r0;
-			in.ratio_hi = SEEN(&a, O_GAIN_RANGE) ? a.ratio_hi : 2 * r0;
+			in.ratio_lo = BC_SEEN(&a, O_GAIN_RANGE) ? a.ratio_lo : 0.5 * r0;
+			in.ratio_hi = BC_SEEN(&a, O_GAIN_RANGE) ? a.ratio_hi : 2 * r0;
 			if (!(v.axle[BC_FRONT].gain_m3 > 0) || !(in.ratio_hi > in.ratio_lo)) {
 				bc_err_set(&c->e, "--also-gain-ratio needs a front gain > 0");
 				return BC_EXIT_USAGE;
@@ -212,7 +210,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 	bc_out_bool(d, o, "present", "Present", v.valve.present);
 	bc_out_num(d, o, "knee", "Knee", BC_Q_PRESSURE, 1, v.valve.present ? v.valve.knee_pa : BC_NAN);
 	bc_out_num(d, o, "slope", "Slope", BC_Q_NONE, 4, v.valve.present ? v.valve.slope : BC_NAN);
-	if (SEEN(&a, O_GAIN)) {
+	if (BC_SEEN(&a, O_GAIN)) {
 		bc_out_num(d, r, "gain_ratio", "Rear/front gain ratio (per brake)", BC_Q_NONE, 4,
 			   v.axle[BC_REAR].gain_m3 / v.axle[BC_FRONT].gain_m3);
 		bc_out_num(d, r, "rear_gain", "Rear gain", BC_Q_GAIN, 3, v.axle[BC_REAR].gain_m3);
@@ -239,7 +237,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 	bc_out_str(d, r, "binding", "Binding requirement", reqs[binding].name);
 	bc_out_bool(d, r, "front_first", "Front locks first on every mu >= 0.5", front_first);
 	bc_out_bool(d, r, "pass", "All requirements met", all_pass);
-	if (SEEN(&a, O_OPTIMIZE)) {
+	if (BC_SEEN(&a, O_OPTIMIZE)) {
 		o = bc_out_obj(d, r, "optimizer", "Optimizer");
 		bc_out_str(d, o, "algorithm", "Algorithm", oo.algorithm);
 		bc_out_num(d, o, "evaluations", "Evaluations", BC_Q_COUNT, 0, (double)oo.evaluations);
@@ -249,7 +247,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 		if (!all_pass)
 			fprintf(c->err, "brakecalc: warning: no design passes every requirement; best compromise "
 				"shown, '%s' binds (margin %.2f %%)\n", reqs[binding].name, min_margin * 100);
-		if (SEEN(&a, O_FRONT_FIRST) && !front_first)
+		if (BC_SEEN(&a, O_FRONT_FIRST) && !front_first)
 			fprintf(c->err, "brakecalc: warning: no design within the bounds makes the front lock first "
 				"on every requirement with mu >= 0.5\n");
 	}

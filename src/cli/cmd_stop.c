@@ -54,8 +54,6 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	}
 }
 
-#define SEEN(a, id) ((a)->seen & (1u << (id)))
-
 /* Brake force and its front share for the chosen mode. */
 static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, double *share,
 		       const char **limiting)
@@ -135,7 +133,7 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	if (bc_cli_parse(c, argc, argv, stop_opts, sizeof stop_opts / sizeof stop_opts[0], stop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
-	if (!SEEN(&a, O_SPEED)) {
+	if (!BC_SEEN(&a, O_SPEED)) {
 		bc_err_set(&c->e, "stop needs --speed");
 		return BC_EXIT_USAGE;
 	}
@@ -152,13 +150,13 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	in.v0_mps = a.speed;
 	in.v1_mps = a.final_speed;
 	in.grade = a.grade;
-	in.aero = !SEEN(&a, O_NO_AERO);
-	in.rolling = !SEEN(&a, O_NO_ROLLING);
+	in.aero = !BC_SEEN(&a, O_NO_AERO);
+	in.rolling = !BC_SEEN(&a, O_NO_ROLLING);
 	for (i = 0; i < BC_NAXLES; i++) {
 		in.resp[i] = v->axle[i].response;
-		if (SEEN(&a, O_CLEARANCE))
+		if (BC_SEEN(&a, O_CLEARANCE))
 			in.resp[i].clearance_s = a.clearance;
-		if (SEEN(&a, O_RISE))
+		if (BC_SEEN(&a, O_RISE))
 			in.resp[i].rise_s = a.rise;
 	}
 	st = bc_stop(v, c->load, &in, &o);
