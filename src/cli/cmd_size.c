@@ -82,7 +82,7 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "size needs exactly one of --front-share and --ideal-at");
 		return BC_EXIT_USAGE;
 	}
-	if BC_SEEN(&a, O_IDEAL_AT) {
+	if (BC_SEEN(&a, O_IDEAL_AT)) {
 		struct bc_ideal_point ip;
 
 		if (!(a.z > 0) || bc_ideal_at(c->load, v->wheelbase_m, a.z / BC_G0, &ip) != BC_OK) {
@@ -98,7 +98,7 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 		return BC_EXIT_USAGE;
 	}
 	bc_out_str(d, r, "load", "Load", c->load->name);
-	if BC_SEEN(&a, O_IDEAL_AT)
+	if (BC_SEEN(&a, O_IDEAL_AT))
 		bc_out_num(d, r, "ideal_at_z", "Ideal share taken at", BC_Q_Z, 4, a.z / BC_G0);
 	bc_out_num(d, r, "front_share", "Target front share", BC_Q_NONE, 4, a.share);
 	bc_out_num(d, r, "rear_piston_diameter", "Rear piston diameter", BC_Q_SHORT, 2, dia);
