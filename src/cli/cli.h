@@ -52,7 +52,7 @@ struct bc_optset {
 extern const struct bc_optset bc_global_optset;
 extern const struct bc_optset bc_show_optset, bc_stop_optset, bc_ideal_optset, bc_efficiency_optset,
 	bc_proportion_optset, bc_booster_optset, bc_size_optset, bc_retarder_optset, bc_check_optset, bc_diagram_optset,
-	bc_simulate_optset, bc_air_optset;
+	bc_simulate_optset, bc_air_optset, bc_bias_optset;
 
 /* An option that may be given more than once (its id carries this bit). */
 #define BC_OPT_MULTI 0x100
@@ -155,6 +155,11 @@ long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
 /* The i-th value of a sweep of that step, i/(1/step) when 1/step is whole. */
 double bc_cli_step_value(long i, double step);
 
+/* cli_speed.c: the load at --speed V (SPEC 4.17), or -1 with c->e set;
+ * the aero terms at that speed as an object "aero" of o. */
+int bc_cli_load_at_speed(struct bc_cli *c, const struct bc_load *ld, double speed_mps, struct bc_load *out,
+			 struct bc_speed_terms *t);
+void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
 
 /* Subcommands. */
@@ -170,5 +175,6 @@ int cmd_check(struct bc_cli *c, int argc, char **argv);
 int cmd_diagram(struct bc_cli *c, int argc, char **argv);
 int cmd_simulate(struct bc_cli *c, int argc, char **argv);
 int cmd_air(struct bc_cli *c, int argc, char **argv);
+int cmd_bias(struct bc_cli *c, int argc, char **argv);
 
 #endif

@@ -4,12 +4,13 @@
 #include "cli.h"
 #include "mc.h"
 
-enum { O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU };
+enum { O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU, O_SPEED };
 
 static const struct bc_optdef eff_opts[] = {
 	{ "pressure-max", 1, O_PMAX }, { "pressure-step", 1, O_PSTEP }, { "vs-mu", 0, O_VS_MU },
 	{ "mu-max", 1, O_MUMAX },      { "mu-step", 1, O_MUSTEP },      { "wet-road", 0, O_WET },
 	{ "lockup-risk", 0, O_RISK },  { "demand", 1, O_DEMAND },       { "road-mu", 1, O_ROADMU },
+	{ "speed", 1, O_SPEED },
 	BC_MC_OPTDEFS,
 };
 
@@ -23,8 +24,13 @@ struct eff_dist {
 
 struct eff_args {
 	unsigned seen;
-	double p_max, p_step, mu_max, mu_step;
+	double p_max, p_step, mu_max, mu_step, speed_mps;
 	struct bc_mc_opts mc;
+	/* the load the sweep uses: the selected one, at --speed V (SPEC 4.17) */
+	const struct bc_load *ld;
+	struct bc_load ld_speed;
+	struct bc_speed_terms terms;
+	bool at_speed;
 	const char *demand, *road_mu;
 };
 
@@ -42,6 +48,7 @@ static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	case O_PSTEP: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_step);
 	case O_MUMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_max);
 	case O_MUSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_step);
+	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
 	default: return 0;
 	}
 }
@@ -58,7 +65,7 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 		return BC_EXIT_USAGE;
 	}
 	if (!BC_SEEN(a, O_PMAX)) {
-		a->p_max = bc_pressure_both_locked(v, c->load);
+		a->p_max = bc_pressure_both_locked(v, a->ld);
 		if (!(a->p_max > 0) || !isfinite(a->p_max)) {
 			bc_err_set(&c->e, "efficiency: the brakes never lock; give --pressure-max");
 			return BC_EXIT_USAGE;
@@ -70,12 +77,14 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 	if (n < 0)
 		return BC_EXIT_USAGE;
 	bc_out_str(d, &d->root, "load", "Load", c->load->name);
+	if (a->at_speed)
+		bc_out_num(d, &d->root, "speed", "Speed", BC_Q_SPEED, 1, a->speed_mps);
 	arr = bc_out_arr(d, &d->root, "rows", "Braking efficiency vs application pressure");
 	for (i = 1; i <= n; i++) {
 		struct bc_pressure_point p;
 		struct bc_onode *row;
 
-		if (bc_efficiency_at_pressure(v, c->load, (double)i * a->p_step, &p) != BC_OK)
+		if (bc_efficiency_at_pressure(v, a->ld, (double)i * a->p_step, &p) != BC_OK)
 			break; /* rear lift-off: beyond what the model describes */
 		row = bc_out_row(d, arr);
 		bc_out_num(d, row, "pressure_front", "Pf", BC_Q_PRESSURE, 1, p.pressure_front_pa);
@@ -88,6 +97,8 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 		bc_out_num(d, row, "mu_front", "f_f", BC_Q_NONE, 3, p.mu_front);
 		bc_out_num(d, row, "mu_rear", "f_r", BC_Q_NONE, 3, p.mu_rear);
 		bc_out_num(d, row, "efficiency", "eta", BC_Q_PERCENT, 1, p.efficiency);
+		if (a->at_speed)
+			bc_out_num(d, row, "utilisation", "u", BC_Q_NONE, 3, p.utilisation);
 		if (v->naxles > 2) {
 			/* Gillespie Fig 3.13: each axle's braking coefficient
 			 * against the application pressure, a column per axle */
@@ -132,11 +143,17 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 	if (n < 0)
 		return BC_EXIT_USAGE;
 	bc_out_str(d, &d->root, "load", "Load", c->load->name);
+	if (a->at_speed)
+		bc_out_num(d, &d->root, "speed", "Speed", BC_Q_SPEED, 1, a->speed_mps);
 	arr = bc_out_arr(d, &d->root, "rows", "Braking efficiency vs tyre-road friction");
 	for (i = 1; i <= n; i++) {
 		struct bc_mu_point p;
 		struct bc_onode *row;
-		enum bc_status st = bc_efficiency_at_mu(v, c->load, bc_cli_step_value(i, a->mu_step), &p);
+		double mu = bc_cli_step_value(i, a->mu_step);
+		/* the tyres' friction at the speed: mu f_v (1 at rest) */
+		enum bc_status st = bc_efficiency_at_mu(v, a->ld, a->at_speed ? mu * a->terms.friction_factor : mu, &p);
+
+		p.mu = mu;
 
 		row = bc_out_row(d, arr);
 		bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, p.mu);
@@ -144,6 +161,9 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 		bc_out_num(d, row, "efficiency_rear", "E_r", BC_Q_NONE, 4, bc_support_efficiency(v, &p, BC_REAR));
 		bc_out_num(d, row, "efficiency", "E", BC_Q_NONE, 4, p.efficiency);
 		bc_out_num(d, row, "z_max", "z max", BC_Q_Z, 4, p.z_max);
+		if (a->at_speed)
+			bc_out_num(d, row, "deceleration_max", "decel max", BC_Q_ACCEL, 3,
+				   st == BC_OK ? bc_speed_decel(a->ld, &a->terms, p.z_max * bc_load_weight(a->ld)) : BC_NAN);
 		bc_out_str(d, row, "limiting_axle", "locks first",
 			   st != BC_OK ? NULL : c->vdoc.v.axle[p.limiting].name);
 		bc_out_num(d, row, "lock_pressure_front", "Pa lock f", BC_Q_PRESSURE, 1,
@@ -168,7 +188,7 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 				bc_axle_forces(v, p.lock_pressure_pa[p.limiting], f);
 				for (j = 0; j < v->naxles; j++)
 					x += f[j];
-				bc_cli_couplings(c, row, f, x / bc_load_weight(c->load), true);
+				bc_cli_couplings(c, row, f, x / bc_load_weight(a->ld), true);
 			}
 		}
 	}
@@ -190,6 +210,8 @@ struct eff_mc {
 	double mu[MC_MAX_MU];
 	struct eff_dist demand, road_mu;
 	int stride;           /* q per mu: 3, and 3 more on a combination */
+	bool at_speed;        /* each sample's load at this speed (SPEC 4.17) */
+	double speed_mps;
 };
 
 struct eff_scratch {
@@ -205,6 +227,10 @@ static int eval_vs_mu(const void *ctx, void *scratch, uint64_t i, double *q)
 	const struct eff_mc *m = ctx;
 	struct eff_scratch *s = scratch;
 	struct bc_curve cv;
+	struct bc_load ldv;
+	const struct bc_load *ld = &s->loads[m->load];
+	double mu_speed[MC_MAX_MU];
+	const double *mu = m->mu;
 	long k;
 
 	if ((s->init ? bc_mc_sample_again : bc_mc_sample)(&m->model, i, &s->v, s->loads) != BC_OK)
@@ -212,12 +238,22 @@ static int eval_vs_mu(const void *ctx, void *scratch, uint64_t i, double *q)
 	s->init = true;
 	bc_mc_valve_at_load(&s->v, &s->loads[m->load]);
 	bc_curve_init(&s->v, &cv);
+	if (m->at_speed) {
+		struct bc_speed_terms t;
+
+		if (bc_load_at_speed(&s->v, ld, m->speed_mps, &ldv, &t) != BC_OK)
+			return -1;
+		ld = &ldv;
+		for (k = 0; k < m->nmu; k++)
+			mu_speed[k] = m->mu[k] * t.friction_factor;
+		mu = mu_speed;
+	}
 	if (m->stride > 3) {
 		/* a combination: which axle locks first, and what follows (SPEC 4.15) */
 		struct bc_mu_point p[MC_MAX_MU];
 		enum bc_status st[MC_MAX_MU];
 
-		bc_curve_efficiency_sweep(&cv, &s->loads[m->load], m->mu, (size_t)m->nmu, p, st);
+		bc_curve_efficiency_sweep(&cv, ld, mu, (size_t)m->nmu, p, st);
 		for (k = 0; k < m->nmu; k++) {
 			double *o = &q[m->stride * k];
 			enum bc_lock_consequence lc = st[k] == BC_OK && !p[k].rear_liftoff
@@ -232,7 +268,7 @@ static int eval_vs_mu(const void *ctx, void *scratch, uint64_t i, double *q)
 		}
 		return 0;
 	}
-	bc_curve_zmax_sweep(&cv, &s->loads[m->load], m->mu, (size_t)m->nmu, s->e, s->z, s->rf);
+	bc_curve_zmax_sweep(&cv, ld, mu, (size_t)m->nmu, s->e, s->z, s->rf);
 	for (k = 0; k < m->nmu; k++) {
 		q[3 * k] = s->e[k];
 		q[3 * k + 1] = s->z[k];
@@ -304,6 +340,8 @@ static int vs_mu_mc(struct bc_cli *c, struct eff_args *a, long n)
 	}
 	memset(&m, 0, sizeof m);
 	m.nmu = n;
+	m.at_speed = a->at_speed;
+	m.speed_mps = a->speed_mps;
 	m.stride = bc_is_combination(&c->vdoc.v) ? 6 : 3;
 	for (k = 0; k < n; k++)
 		m.mu[k] = bc_cli_step_value(k + 1, a->mu_step);
@@ -335,7 +373,7 @@ static int vs_mu_mc(struct bc_cli *c, struct eff_args *a, long n)
 			bc_out_num(d, row, "efficiency_p95", "E p95", BC_Q_NONE, 4, pc[2]);
 		}
 		bc_out_num(d, row, "z_max_mean", "z max mean", BC_Q_Z, 4, mean[1]);
-		if (a->mc.percentiles) {
+		if (a->mc.percentiles && !a->at_speed) {
 			bc_out_num(d, row, "z_max_p05", "z max p5", BC_Q_Z, 4, pc[0] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p50", "z max p50", BC_Q_Z, 4, pc[1] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p95", "z max p95", BC_Q_Z, 4, pc[2] * m.mu[k]);
@@ -563,6 +601,17 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 	}
 	if (bc_cli_mc_setup(c, &a.mc, false))
 		return BC_EXIT_USAGE;
+	a.ld = c->load;
+	if (BC_SEEN(&a, O_SPEED)) {
+		if (BC_SEEN(&a, O_RISK)) {
+			bc_err_set(&c->e, "--speed does not go with --lockup-risk (its demand is at rest)");
+			return BC_EXIT_USAGE;
+		}
+		if (bc_cli_load_at_speed(c, c->load, a.speed_mps, &a.ld_speed, &a.terms))
+			return BC_EXIT_USAGE;
+		a.ld = &a.ld_speed;
+		a.at_speed = true;
+	}
 	if (BC_SEEN(&a, O_RISK))
 		return lockup_risk(c, &a);
 	rc = BC_SEEN(&a, O_VS_MU) ? vs_mu(c, &a) : vs_pressure(c, &a);

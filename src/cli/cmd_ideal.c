@@ -4,20 +4,20 @@
 
 #include "cli.h"
 
-enum { O_ZMAX = 1, O_ZSTEP, O_MU, O_ALL, O_WET };
+enum { O_ZMAX = 1, O_ZSTEP, O_MU, O_ALL, O_WET, O_SPEED };
 
 #define MAX_MU 32
 
 static const struct bc_optdef ideal_opts[] = {
 	{ "z-max", 1, O_ZMAX }, { "z-step", 1, O_ZSTEP }, { "mu", 1, O_MU }, { "all-loads", 0, O_ALL },
-	{ "wet-road", 0, O_WET },
+	{ "wet-road", 0, O_WET }, { "speed", 1, O_SPEED },
 };
 
 const struct bc_optset bc_ideal_optset = BC_OPTSET(ideal_opts);
 
 struct ideal_args {
 	unsigned seen;
-	double z_max, z_step;
+	double z_max, z_step, speed_mps;
 	double mu[MAX_MU];
 	size_t nmu;
 };
@@ -56,22 +56,38 @@ static int ideal_opt(struct bc_cli *c, void *state, int id, const char *opt, con
 	case O_ZMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_max);
 	case O_ZSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_step);
 	case O_MU: return parse_mu_list(c, arg, a);
+	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
 	default: return 0;
 	}
 }
 
-static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct bc_load *ld,
-		       struct bc_onode *o, long nrows)
+static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct bc_load *ld0,
+		      struct bc_onode *o, long nrows)
 {
 	const struct bc_vehicle *v = &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *arr, *row;
-	double L = v->wheelbase_m, phi = bc_installed_share_low(v);
-	bool linear = bc_installed_is_linear(v);
+	double L = v->wheelbase_m, phi = bc_installed_share_low(v), fv = 1, n_total;
+	bool linear = bc_installed_is_linear(v), at_speed = BC_SEEN(a, O_SPEED);
+	struct bc_speed_terms t;
+	struct bc_load ldv;
+	const struct bc_load *ld = ld0;
 	long i;
 	size_t k;
 
+	if (at_speed) {
+		/* SPEC 4.17: the loads, lockup lines and limits at that speed */
+		if (bc_cli_load_at_speed(c, ld0, a->speed_mps, &ldv, &t))
+			return -1;
+		ld = &ldv;
+		fv = t.friction_factor;
+	}
+	n_total = bc_load_weight(ld) + ld->lift_n;
 	bc_out_str(d, o, "load", "Load", ld->name);
+	if (at_speed) {
+		bc_out_num(d, o, "speed", "Speed", BC_Q_SPEED, 1, a->speed_mps);
+		bc_cli_speed_aero(c, o, &t);
+	}
 	bc_out_num(d, o, "installed_front_share", "Installed front share (low pressure)", BC_Q_NONE, 4, phi);
 	bc_out_num(d, o, "critical_z", "Critical deceleration z_c (both axles lock)", BC_Q_Z, 4,
 		   linear && !bc_is_combination(v) ? bc_critical_z(ld, L, phi) : BC_NAN);
@@ -91,6 +107,8 @@ static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struc
 		bc_out_num(d, row, "front_share", "Ff/(Ff+Fr)", BC_Q_NONE, 4, p.front_share);
 		bc_out_num(d, row, "front_load", "Wf", BC_Q_FORCE, 1, p.front_load_n);
 		bc_out_num(d, row, "rear_load", "Wr", BC_Q_FORCE, 1, p.rear_load_n);
+		if (at_speed)
+			bc_out_num(d, row, "utilisation", "u", BC_Q_NONE, 4, p.z * bc_load_weight(ld) / n_total);
 		{
 			/* SPEC 4.14: each axle at f_j = z, its share of the brake force */
 			static const char *const keys[] = { "force", "load", "share" };
@@ -100,7 +118,7 @@ static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struc
 			int j;
 
 			for (j = 0; j < v->naxles; j++)
-				share[j] = p.axle_load_n[j] / bc_load_weight(ld);
+				share[j] = p.axle_load_n[j] / n_total;
 
 			bc_cli_axle_table(c, row, keys, q, 3, vals);
 		}
@@ -108,24 +126,26 @@ static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struc
 		bc_cli_couplings_of(c, row, p.coupling_h_n, p.coupling_v_n, true);
 	}
 	if (!a->nmu)
-		return;
+		return 0;
 	arr = bc_out_arr(d, o, "lockup",
 			 bc_is_combination(v) ? "Installed distribution's locks" : "Lockup lines (Ff = intercept + slope Fr)");
 	for (k = 0; k < a->nmu; k++) {
 		struct bc_lockup lk;
 
-		bc_lockup_lines(v, ld, a->mu[k], &lk);
+		double mu = a->mu[k] * fv; /* the tyres' friction at that speed */
+
+		bc_lockup_lines(v, ld, mu, &lk);
 		row = bc_out_row(d, arr);
-		bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, lk.mu);
+		bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, a->mu[k]);
 		if (bc_is_combination(v)) {
 			/* no two-support lines: each axle's lock z and the order */
 			struct bc_mu_point mp;
 			int j;
 
-			if (bc_efficiency_at_mu(v, ld, a->mu[k], &mp) != BC_OK)
+			if (bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK)
 				for (j = 0; j < v->naxles; j++)
 					mp.lock_pressure_pa[j] = mp.efficiency_axle[j] = BC_NAN;
-			bc_out_num(d, row, "z_max", "z max", BC_Q_Z, 4, mp.efficiency * a->mu[k]);
+			bc_out_num(d, row, "z_max", "z max", BC_Q_Z, 4, mp.efficiency * mu);
 			bc_cli_lock_order(c, row, mp.lock_pressure_pa);
 			if (c->fmt == BC_FMT_JSON) {
 				static const char *const keys[] = { "lock_z", "lock_pressure" };
@@ -134,7 +154,7 @@ static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struc
 				const double *const vals[] = { lz, mp.lock_pressure_pa };
 
 				for (j = 0; j < v->naxles; j++)
-					lz[j] = mp.efficiency_axle[j] * a->mu[k];
+					lz[j] = mp.efficiency_axle[j] * mu;
 				bc_cli_axle_table(c, row, keys, q, 2, vals);
 			}
 			continue;
@@ -156,14 +176,16 @@ static void ideal_load(struct bc_cli *c, const struct ideal_args *a, const struc
 			const double *const vals[] = { lz, mp.lock_pressure_pa };
 			int j;
 
-			if (bc_efficiency_at_mu(bc_vehicle_at_load(v, ld, &vtmp), ld, a->mu[k], &mp) != BC_OK)
+			if (bc_efficiency_at_mu(bc_vehicle_at_load(v, ld0, &vtmp), ld, mu, &mp) != BC_OK)
 				for (j = 0; j < v->naxles; j++)
 					mp.lock_pressure_pa[j] = mp.efficiency_axle[j] = BC_NAN;
 			for (j = 0; j < v->naxles; j++)
-				lz[j] = mp.efficiency_axle[j] * a->mu[k];
+				lz[j] = at_speed ? mp.efficiency_axle[j] * mu * n_total / bc_load_weight(ld)
+						 : mp.efficiency_axle[j] * mu;
 			bc_cli_axle_table(c, row, keys, q, 2, vals);
 		}
 	}
+	return 0;
 }
 
 int cmd_ideal(struct bc_cli *c, int argc, char **argv)
@@ -184,12 +206,14 @@ int cmd_ideal(struct bc_cli *c, int argc, char **argv)
 	if (nrows < 0)
 		return BC_EXIT_USAGE;
 	if (!BC_SEEN(&a, O_ALL)) {
-		ideal_load(c, &a, c->load, &d->root, nrows);
+		if (ideal_load(c, &a, c->load, &d->root, nrows))
+			return BC_EXIT_USAGE;
 	} else {
 		struct bc_onode *arr = bc_out_arr(d, &d->root, "loads", "Load conditions");
 
 		for (i = 0; i < c->vdoc.v.nloads; i++)
-			ideal_load(c, &a, &c->vdoc.v.loads[i], bc_out_row(d, arr), nrows);
+			if (ideal_load(c, &a, &c->vdoc.v.loads[i], bc_out_row(d, arr), nrows))
+				return BC_EXIT_USAGE;
 	}
 	return BC_EXIT_OK;
 }

@@ -11,6 +11,7 @@
 #include "bc_limits.h"
 #include "bc_heavy.h"
 #include "bc_distribution.h"
+#include "bc_speed.h"
 #include "bc_combination.h"
 #include "bc_ode.h"
 #include "bc_simulate.h"

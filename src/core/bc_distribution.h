@@ -65,9 +65,10 @@ struct bc_pressure_point {
 	double load_front_n, load_rear_n, mu_front, mu_rear, efficiency;
 	double pressure_pa[BC_MAX_AXLES], force_n[BC_MAX_AXLES], load_n[BC_MAX_AXLES];
 	double coefficient[BC_MAX_AXLES]; /* f_j = F_j / N_j */
+	double utilisation;               /* u = X / (W + F_L): z at rest (SPEC 4.17) */
 };
 /* Gillespie's efficiency table at one application pressure (4.3, 4.14):
- * eta = z / max_j f_j. */
+ * eta = u / max_j f_j, u = X / (W + F_L) (z at rest; SPEC 4.17). */
 enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
 					 double pa, struct bc_pressure_point *out);
 
@@ -76,7 +77,7 @@ struct bc_mu_point {
 	double lock_pressure_pa[BC_MAX_AXLES]; /* NaN when that axle cannot lock (before lift-off) */
 	double efficiency_axle[BC_MAX_AXLES];  /* NaN when that axle cannot lock (before lift-off) */
 	double efficiency;                  /* vehicle: the smallest */
-	double z_max;                       /* efficiency * mu */
+	double z_max;                       /* X / W at the first lock: efficiency * mu at rest */
 	int limiting;                       /* the axle that locks first */
 	bool rear_liftoff;                  /* no lock before the second support lifts off */
 };

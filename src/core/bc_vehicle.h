@@ -57,6 +57,9 @@ struct bc_load {
 	 * on) rearwards, and CG height */
 	int nunits;
 	double unit_mass_kg[BC_MAX_UNITS], unit_cg_x_m[BC_MAX_UNITS], unit_cg_h_m[BC_MAX_UNITS];
+	/* a load at a speed (bc_load_at_speed, SPEC 4.17): the downforce F_L
+	 * included in static_n, which then sum to W + F_L (0 at rest) */
+	double lift_n;
 };
 
 enum bc_brake_type { BC_BRAKE_GAIN = 0, BC_BRAKE_DISC, BC_BRAKE_DRUM, BC_BRAKE_SCAM };
@@ -217,8 +220,32 @@ struct bc_hydraulics {
 		double front_share;               /* s */
 		double front_mc_m, rear_mc_m;     /* bores */
 		double k;                         /* rear pressure ratio */
+		double clevis_m;                  /* given by position: the clevis spacing (else 0) */
 		double compliance_m3[2], compliance_pa[2]; /* per circuit; 0/0 when absent */
 	} bar;
+};
+
+/* Downforce F_L = K v^2 on each support (SPEC 4.17: a {front, rear} pair,
+ * or one K split by `balance` or a centre of pressure), the drag's line of
+ * action. All zero / absent: no downforce, the drag through the CG. */
+struct bc_aero {
+	bool downforce;                     /* some downforce key given */
+	double lift_k[BC_NSUPPORTS];        /* kg/m: F_L on support s is lift_k[s] v^2 */
+	double balance;                     /* front share of F_L (lift_k[0] / sum) */
+	bool has_cop;
+	double cop_m;                       /* centre of pressure behind the first support point */
+	bool has_drag_height;
+	double drag_height_m;               /* else the load's CG height */
+};
+
+/* Tyre friction factor against speed (SPEC 4.17): a table linear between
+ * rows and constant beyond, or 1 + slope v. None: 1. */
+#define BC_MAX_FRICTION_ROWS 16
+struct bc_friction {
+	int nspeed;                         /* table rows; 0: none */
+	double speed_mps[BC_MAX_FRICTION_ROWS], factor[BC_MAX_FRICTION_ROWS];
+	bool has_slope;
+	double slope_spm;                   /* s/m */
 };
 
 struct bc_requirement {
@@ -242,6 +269,8 @@ struct bc_vehicle {
 	struct bc_valve valve;
 	struct bc_hydraulics hyd;
 	double drag_c_kg_per_m;   /* aero: F = C v^2 */
+	struct bc_aero aero;      /* downforce and drag height (SPEC 4.17) */
+	struct bc_friction friction; /* tyre friction against speed (SPEC 4.17) */
 	double rolling_resistance; /* f0 */
 	double rolling_f2_s2pm2;   /* f2 of f0 + f2 v^2 (SPEC 4.17; 0: constant) */
 	bool rolling_split;        /* the file gave {f0, f2} */

@@ -99,8 +99,11 @@ enum bc_status bc_axle_loads_at(const struct bc_vehicle *v, const struct bc_load
 
 enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld, double z, struct bc_ideal_point *out)
 {
+	/* at a speed (SPEC 4.17) every f_j is the utilisation u = X / (W + F_L)
+	 * with X = z W; at rest u = z and the support loads sum to W */
 	double w = bc_load_weight(ld), L = v->wheelbase_m, k1 = v->support_k_m[0], dk = v->support_k_m[1] - k1;
-	double den = L + z * dk, t, sup[2], g[2];
+	double nw = w + ld->lift_n, f = fabs(ld->lift_n) > 0 ? z * w / nw : z;
+	double den = L + f * dk, t, sup[2], g[2];
 	int j;
 
 	out->z = z;
@@ -127,19 +130,19 @@ enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld,
 	}
 	/* W_2 = W_2s - t with t the load transfer (h/L) W z on two lone axles;
 	 * with in-group transfer t = ((h/L) W z L + W_2s z dk + W z k_1) / (L + z dk) */
-	t = ld->h_m / L * w * z * (L / den) + (ld->static_n[1] * z * dk + w * z * k1) / den;
+	t = ld->h_m / L * w * z * (L / den) + (ld->static_n[1] * f * dk + nw * f * k1) / den;
 	sup[0] = ld->static_n[0] + t;
 	sup[1] = ld->static_n[1] - t;
-	g[0] = z * sup[0];
-	g[1] = z * sup[1];
+	g[0] = f * sup[0];
+	g[1] = f * sup[1];
 	share_loads(v, sup, g, out->axle_load_n);
 	for (j = 0; j < v->naxles; j++)
-		out->axle_force_n[j] = z * out->axle_load_n[j];
+		out->axle_force_n[j] = f * out->axle_load_n[j];
 	out->front_load_n = sup[0];
 	out->rear_load_n = sup[1];
-	out->front_force_n = z * sup[0];
-	out->rear_force_n = z * sup[1];
-	out->front_share = sup[0] / w;
+	out->front_force_n = f * sup[0];
+	out->rear_force_n = f * sup[1];
+	out->front_share = sup[0] / nw;
 	if (!(den > 0) || (!(fabs(k1) > 0) && !(fabs(dk) > 0) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0)))
 		return BC_ELIFTOFF;
 	return BC_OK;
@@ -182,6 +185,11 @@ double bc_installed_share_low(const struct bc_vehicle *v)
 
 double bc_critical_z(const struct bc_load *ld, double L, double phi)
 {
+	double w = bc_load_weight(ld);
+
+	/* at a speed with downforce both lock where phi (W + F_L) = W_1s + X h / L */
+	if (fabs(ld->lift_n) > 0)
+		return (phi * (w + ld->lift_n) - ld->static_n[0]) * L / (ld->h_m * w);
 	return (phi * L - ld->b_m) / ld->h_m;
 }
 
@@ -242,12 +250,12 @@ enum bc_status bc_lockup_lines(const struct bc_vehicle *v, const struct bc_load 
 	out->rear_slope = -(1 + m2 * (h + k2) / L) / kr;
 	/* (3-29): on lone axles both meet at the ideal point for z = mu */
 	if (!(fabs(k1) > 0) && !(fabs(k2) > 0)) {
-		double w = bc_load_weight(ld);
+		double x = mu * (bc_load_weight(ld) + ld->lift_n); /* mu (W + F_L): X at the ideal point */
 
-		out->meet_front_n = mu * (ld->static_n[0] + mu * w * h / L);
-		out->meet_rear_n = mu * (ld->static_n[1] - mu * w * h / L);
+		out->meet_front_n = mu * (ld->static_n[0] + x * h / L);
+		out->meet_rear_n = mu * (ld->static_n[1] - x * h / L);
 	} else {
-		bc_ideal_at(v, ld, mu, &ip);
+		bc_ideal_at(v, ld, fabs(ld->lift_n) > 0 ? mu * (bc_load_weight(ld) + ld->lift_n) / bc_load_weight(ld) : mu, &ip);
 		out->meet_front_n = ip.front_force_n;
 		out->meet_rear_n = ip.rear_force_n;
 	}
@@ -283,6 +291,7 @@ enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struc
 	out->force_front_n = g[0];
 	out->force_rear_n = g[1];
 	out->z = x / bc_load_weight(ld);
+	out->utilisation = fabs(ld->lift_n) > 0 ? x / (bc_load_weight(ld) + ld->lift_n) : out->z;
 	st = bc_axle_loads_at(v, ld, out->force_n, out->z, out->load_n, sup); /* bc_axle_loads' z */
 	out->load_front_n = sup[0];
 	out->load_rear_n = sup[1];
@@ -298,7 +307,7 @@ enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struc
 		out->coefficient[j] = out->force_n[j] / out->load_n[j];
 		fworst = j == 0 ? out->coefficient[j] : fmax(fworst, out->coefficient[j]);
 	}
-	out->efficiency = fworst > 0 ? out->z / fworst : BC_NAN;
+	out->efficiency = fworst > 0 ? out->utilisation / fworst : BC_NAN;
 	return BC_OK;
 }
 
@@ -482,6 +491,8 @@ static inline enum bc_status pl_root(const struct bc_curve *cv, const double *y,
 struct curve_load {
 	const struct bc_curve *cv;
 	double inv_w, z_lift;
+	bool lifted;      /* a load at a speed with downforce (SPEC 4.17) */
+	double w_over_n;  /* W / (W + F_L): the efficiency is X / (mu (W + F_L)) */
 	double A[BC_MAX_AXLES][BC_CURVE_MAX];
 };
 
@@ -559,6 +570,8 @@ static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, co
 
 	cl->cv = cv;
 	cl->inv_w = 1 / bc_load_weight(ld);
+	cl->lifted = fabs(ld->lift_n) > 0;
+	cl->w_over_n = bc_load_weight(ld) / (bc_load_weight(ld) + ld->lift_n);
 	cl->z_lift = ld->a_m / ld->h_m;
 	if (bc_is_combination(v)) {
 		combination_load_init(cl, cv, ld);
@@ -672,6 +685,7 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 {
 	double z_lift = cl->z_lift;
 	bool beyond_liftoff = false;
+	double zlim = 0;
 	int i, lim = -1;
 
 	out->mu = mu;
@@ -691,10 +705,13 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 			continue;
 		}
 		out->lock_pressure_pa[i] = pa;
-		out->efficiency_axle[i] = z / mu;
+		/* X at the lock over X at the ideal point, mu (W + F_L) */
+		out->efficiency_axle[i] = cl->lifted ? z * cl->w_over_n / mu : z / mu;
 		/* the first to lock; on a tie the one ahead */
-		if (lim < 0 || out->efficiency_axle[i] < out->efficiency_axle[lim])
+		if (lim < 0 || out->efficiency_axle[i] < out->efficiency_axle[lim]) {
 			lim = i;
+			zlim = z;
+		}
 	}
 	if (lim < 0) {
 		if (beyond_liftoff) {
@@ -704,6 +721,10 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 			out->limiting = cl->cv->naxles - 1;
 			out->efficiency = z_lift / mu;
 			out->z_max = out->efficiency * mu; /* as below: z_max is always efficiency x mu */
+			if (cl->lifted) {
+				out->efficiency *= cl->w_over_n;
+				out->z_max = z_lift;
+			}
 			return BC_OK;
 		}
 		out->efficiency = out->z_max = BC_NAN;
@@ -712,7 +733,7 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 	}
 	out->limiting = lim;
 	out->efficiency = out->efficiency_axle[lim];
-	out->z_max = out->efficiency * mu;
+	out->z_max = cl->lifted ? zlim : out->efficiency * mu;
 	return BC_OK;
 }
 
@@ -796,11 +817,15 @@ void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, co
 		if (lim < 0) {
 			efficiency[j] = beyond ? cl.z_lift / m : BC_NAN;
 			z_max[j] = efficiency[j] * m;
+			if (cl.lifted) {
+				efficiency[j] *= cl.w_over_n;
+				z_max[j] = beyond ? cl.z_lift : BC_NAN;
+			}
 			rear_first[j] = 0;
 			continue;
 		}
-		efficiency[j] = zl / m;
-		z_max[j] = efficiency[j] * m;
+		efficiency[j] = cl.lifted ? zl * cl.w_over_n / m : zl / m;
+		z_max[j] = cl.lifted ? zl : efficiency[j] * m;
 		rear_first[j] = bc_axle_side(v, lim) == 1 ? 1 : 0;
 	}
 }

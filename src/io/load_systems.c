@@ -139,6 +139,7 @@ static int load_balance_bar(const struct bc_ynode *n, struct bc_hydraulics *h, s
 			return -1;
 		}
 		s = 1 - x / c; /* the lever: the nearer master cylinder takes more */
+		h->bar.clevis_m = c;
 	}
 	if (bc_ld_get_qty(b, "hydraulics.balance_bar", "front_master_cylinder_diameter", BC_DIM_LENGTH, 0, R_POS, true, 0,
 			  &h->bar.front_mc_m, e) ||
@@ -227,32 +228,258 @@ int bc_ld_load_hydraulics(const struct bc_ynode *root, struct bc_vehicle_doc *d,
 	return 0;
 }
 
+/* aero.centre_of_pressure: {from: an axle, distance} towards the other
+ * support (SPEC 4.17): its position behind the first support point, in
+ * [0, l_s]. */
+static int load_cop(const struct bc_ynode *n, struct bc_vehicle *v, struct bc_err *e)
+{
+	static const char *const keys[] = { "from", "distance" };
+	const struct bc_ynode *from = bc_ytree_get(n, "from"), *dn;
+	double dist, x;
+	int j;
+
+	if (bc_ld_want_type(n, BC_Y_MAP, "aero.centre_of_pressure", e) ||
+	    bc_ld_check_keys(n, "aero.centre_of_pressure", keys, NKEYS(keys), e))
+		return -1;
+	if (!from) {
+		bc_err_at(e, &n->pos, "aero.centre_of_pressure: missing key 'from' (the axle it is measured from)");
+		return -1;
+	}
+	if (bc_ld_scalar_of(from, e) ||
+	    bc_ld_get_qty(n, "aero.centre_of_pressure", "distance", BC_DIM_LENGTH, 0, R_NONNEG, true, 0, &dist, e))
+		return -1;
+	for (j = 0; j < v->naxles; j++)
+		if (strcmp(v->axle[j].name, from->value) == 0)
+			break;
+	if (j == v->naxles) {
+		bc_err_at(e, &from->pos, "aero.centre_of_pressure.from: no axle named '%.40s'", from->value);
+		return -1;
+	}
+	x = v->axle[j].position_m - v->support_x_m[0] + (v->axle[j].support == 0 ? dist : -dist);
+	dn = bc_ytree_get(n, "distance");
+	if (!(x >= -1e-12 * v->wheelbase_m && x <= v->wheelbase_m * (1 + 1e-12))) {
+		bc_err_at(e, &dn->pos,
+			  "aero.centre_of_pressure: %g m from '%s' lies off the supports (it must lie between them, "
+			  "0 to %g m behind the first)",
+			  dist, from->value, v->wheelbase_m);
+		return -1;
+	}
+	v->aero.has_cop = true;
+	v->aero.cop_m = fmin(fmax(x, 0.0), v->wheelbase_m);
+	v->aero.balance = 1 - v->aero.cop_m / v->wheelbase_m;
+	return 0;
+}
+
+/* The downforce keys (SPEC 4.17): downforce_coefficient (C_z, with
+ * frontal_area), downforce_factor (K) or downforce {force, speed}; one
+ * number split by balance or centre_of_pressure, a {front, rear} pair by
+ * itself. F_L = K v^2, K = rho C_z A / 2. */
+static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double rho, struct bc_err *e)
+{
+	static const char *const forms[] = { "downforce_coefficient", "downforce_factor", "downforce" };
+	static const char *const fkeys[] = { "force", "speed" };
+	const struct bc_ynode *f = NULL, *bal = bc_ytree_get(n, "balance"), *cop = bc_ytree_get(n, "centre_of_pressure");
+	double k[BC_MAX_AXLES], area = 0;
+	bool pair, present;
+	int i, which = -1;
+
+	for (i = 0; i < 3; i++)
+		if (bc_ytree_get(n, forms[i])) {
+			if (f) {
+				bc_err_at(e, &bc_ytree_get(n, forms[i])->key_pos,
+					  "aero: give one of 'downforce_coefficient', 'downforce_factor' and 'downforce'");
+				return -1;
+			}
+			f = bc_ytree_get(n, forms[i]);
+			which = i;
+		}
+	if (!f) {
+		if (bal || cop) {
+			bc_err_at(e, &(bal ? bal : cop)->key_pos,
+				  "aero: '%s' splits a downforce: give 'downforce_coefficient', 'downforce_factor' or "
+				  "'downforce'", bal ? "balance" : "centre_of_pressure");
+			return -1;
+		}
+		return 0;
+	}
+	if (which == 0) {
+		if (!bc_ytree_get(n, "frontal_area")) {
+			bc_err_at(e, &f->key_pos, "aero: 'downforce_coefficient' needs 'frontal_area' (its reference area)");
+			return -1;
+		}
+		if (bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
+		    bc_ld_get_pair(n, forms[0], BC_DIM_NONE, R_ANY, k, &present, e))
+			return -1;
+		k[0] *= 0.5 * rho * area;
+		k[1] *= 0.5 * rho * area;
+	} else if (which == 1) {
+		if (bc_ld_get_pair(n, forms[1], BC_DIM_DRAG, R_ANY, k, &present, e))
+			return -1;
+	} else {
+		double force, speed;
+
+		if (bc_ld_want_type(f, BC_Y_MAP, "aero.downforce", e) || bc_ld_check_keys(f, "aero.downforce", fkeys, 2, e) ||
+		    bc_ld_get_qty(f, "aero.downforce", "force", BC_DIM_FORCE, 0, R_ANY, true, 0, &force, e) ||
+		    bc_ld_get_qty(f, "aero.downforce", "speed", BC_DIM_SPEED, 0, R_POS, true, 0, &speed, e))
+			return -1;
+		k[0] = k[1] = force / (speed * speed);
+	}
+	pair = which != 2 && f->type == BC_Y_MAP;
+	if (pair) {
+		if (bal || cop) {
+			bc_err_at(e, &(bal ? bal : cop)->key_pos,
+				  "aero: the {front, rear} downforce gives its own split: leave out '%s'",
+				  bal ? "balance" : "centre_of_pressure");
+			return -1;
+		}
+		v->aero.lift_k[0] = k[0];
+		v->aero.lift_k[1] = k[1];
+		v->aero.balance = fabs(k[0] + k[1]) > 0 ? k[0] / (k[0] + k[1]) : BC_NAN;
+	} else {
+		if (!bal == !cop) {
+			bc_err_at(e, bal ? &cop->key_pos : &f->key_pos,
+				  bal ? "aero: give 'balance' or 'centre_of_pressure', not both"
+				      : "aero: a downforce needs its split: 'balance' (its front share) or "
+					"'centre_of_pressure' (no default is assumed)");
+			return -1;
+		}
+		if (bal) {
+			if (bc_ld_get_qty(n, "aero", "balance", BC_DIM_NONE, 0, R_UNIT_CLOSED, true, 0, &v->aero.balance, e))
+				return -1;
+		} else if (load_cop(cop, v, e)) {
+			return -1;
+		}
+		v->aero.lift_k[0] = v->aero.balance * k[0];
+		v->aero.lift_k[1] = k[0] - v->aero.lift_k[0];
+	}
+	v->aero.downforce = true;
+	return 0;
+}
+
 int bc_ld_load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
 {
-	static const char *const keys[] = { "drag_coefficient", "frontal_area", "air_density", "drag_factor" };
+	static const char *const keys[] = { "drag_coefficient", "frontal_area", "air_density", "drag_factor",
+					    "downforce_coefficient", "downforce_factor", "downforce", "balance",
+					    "centre_of_pressure", "drag_height" };
 	const struct bc_ynode *n;
 	double cd, area, rho;
+	bool downforce;
 
 	if (bc_ld_get_map(root, "aero", &n, e))
 		return -1;
 	if (!n)
 		return 0;
 	d->has_aero = true;
-	if (bc_ld_check_keys(n, "aero", keys, NKEYS(keys), e))
+	if (bc_ld_check_keys(n, "aero", keys, NKEYS(keys), e) ||
+	    bc_ld_get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e) ||
+	    load_downforce(n, &d->v, rho, e))
 		return -1;
+	downforce = d->v.aero.downforce;
+	if (bc_ytree_get(n, "drag_height")) {
+		if (bc_ld_get_qty(n, "aero", "drag_height", BC_DIM_LENGTH, 0, R_NONNEG, true, 0, &d->v.aero.drag_height_m, e))
+			return -1;
+		d->v.aero.has_drag_height = true;
+	}
 	if (bc_ytree_get(n, "drag_factor")) {
-		if (bc_ytree_get(n, "drag_coefficient") || bc_ytree_get(n, "frontal_area")) {
+		if (bc_ytree_get(n, "drag_coefficient")) {
+			bc_err_at(e, &n->pos, "aero: give 'drag_factor' or 'drag_coefficient' with 'frontal_area', not both");
+			return -1;
+		}
+		if (bc_ytree_get(n, "frontal_area") && !bc_ytree_get(n, "downforce_coefficient")) {
 			bc_err_at(e, &n->pos, "aero: give 'drag_factor' or 'drag_coefficient' with 'frontal_area', not both");
 			return -1;
 		}
 		return bc_ld_get_qty(n, "aero", "drag_factor", BC_DIM_DRAG, 0, R_NONNEG, true, 0,
 			       &d->v.drag_c_kg_per_m, e);
 	}
+	if (downforce && !bc_ytree_get(n, "drag_coefficient"))
+		return 0; /* a downforce alone: no drag */
 	if (bc_ld_get_qty(n, "aero", "drag_coefficient", BC_DIM_NONE, 0, R_NONNEG, true, 0, &cd, e) ||
-	    bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
-	    bc_ld_get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e))
+	    bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e))
 		return -1;
 	d->v.drag_c_kg_per_m = 0.5 * rho * cd * area; /* C = rho Cd A / 2 */
+	return 0;
+}
+
+/* friction: {speed: {table: [[v, factor], ...]} | {slope: s/m}} (SPEC 4.17). */
+int bc_ld_load_friction(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "speed", "load" };
+	static const char *const skeys[] = { "table", "slope" };
+	struct bc_friction *f = &d->v.friction;
+	const struct bc_ynode *n, *sp, *t, *row;
+
+	if (bc_ld_get_map(root, "friction", &n, e))
+		return -1;
+	if (!n)
+		return 0;
+	if (bc_ld_check_keys(n, "friction", keys, NKEYS(keys), e))
+		return -1;
+	if (bc_ytree_get(n, "load")) {
+		bc_err_at(e, &bc_ytree_get(n, "load")->key_pos,
+			  "friction.load: the load sensitivity of SPEC 4.17 is not built in this version");
+		return -1;
+	}
+	if (bc_ld_get_map(n, "speed", &sp, e))
+		return -1;
+	if (!sp)
+		return 0;
+	if (bc_ld_check_keys(sp, "friction.speed", skeys, NKEYS(skeys), e))
+		return -1;
+	if (!bc_ytree_get(sp, "table") == !bc_ytree_get(sp, "slope")) {
+		bc_err_at(e, &sp->pos, "friction.speed: give 'table' or 'slope'%s",
+			  bc_ytree_get(sp, "table") ? ", not both" : "");
+		return -1;
+	}
+	if (bc_ytree_get(sp, "slope")) {
+		const struct bc_ynode *sl = bc_ytree_get(sp, "slope");
+		const struct bc_dim per_speed = { .L = -1, .M = 0, .T = 1, .A = 0 };
+		double x;
+
+		if (bc_ld_node_qty(sl, per_speed, 0, &x, e))
+			return -1;
+		if (!(x <= 0) || !(x > -1)) {
+			bc_err_at(e, &sl->pos, "friction.speed.slope: a fall with speed, in (-1, 0] s/m (got '%s')", sl->value);
+			return -1;
+		}
+		f->has_slope = true;
+		f->slope_spm = x;
+		return 0;
+	}
+	t = bc_ytree_get(sp, "table");
+	if (bc_ld_want_type(t, BC_Y_SEQ, "friction.speed.table", e))
+		return -1;
+	f->nspeed = 0;
+	for (row = t->child; row; row = row->next) {
+		const struct bc_ynode *a, *b;
+
+		if (bc_ld_want_type(row, BC_Y_SEQ, "friction.speed.table row", e))
+			return -1;
+		a = row->child;
+		b = a ? a->next : NULL;
+		if (!a || !b || b->next) {
+			bc_err_at(e, &row->pos, "friction.speed.table: each row is [speed, factor]");
+			return -1;
+		}
+		if (f->nspeed >= BC_MAX_FRICTION_ROWS) {
+			bc_err_at(e, &row->pos, "friction.speed.table: at most %d rows", BC_MAX_FRICTION_ROWS);
+			return -1;
+		}
+		if (bc_ld_node_qty(a, BC_DIM_SPEED, 0, &f->speed_mps[f->nspeed], e) ||
+		    bc_ld_check_range(a, f->speed_mps[f->nspeed], R_NONNEG, e) ||
+		    bc_ld_node_qty(b, BC_DIM_NONE, 0, &f->factor[f->nspeed], e) ||
+		    bc_ld_check_range(b, f->factor[f->nspeed], R_POS, e))
+			return -1;
+		if (f->nspeed > 0 && !(f->speed_mps[f->nspeed] > f->speed_mps[f->nspeed - 1])) {
+			bc_err_at(e, &a->pos, "friction.speed.table: the speeds must increase row by row");
+			return -1;
+		}
+		f->nspeed++;
+	}
+	if (!f->nspeed) {
+		bc_err_at(e, &t->pos, "friction.speed.table: give at least one row");
+		return -1;
+	}
 	return 0;
 }
 
