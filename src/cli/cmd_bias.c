@@ -180,8 +180,8 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 	}
 	if (BC_SEEN(&a, O_MATCH_SPEED) && !v->hyd.bar.present)
 		return bc_cli_needs(c, "bias --match-speed", "hydraulics.balance_bar"), BC_EXIT_USAGE;
-	if (bc_is_combination(v))
-		return bc_cli_no_combination(c, "bias");
+	if (bc_cli_no_combination(c, "bias"))
+		return BC_EXIT_USAGE;
 	if (BC_SEEN(&a, O_SPEED)) {
 		nsp = 0;
 	} else {

@@ -94,6 +94,40 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 	bc_out_num(d, r, "rotating_mass_factor", "Rotating mass factor", BC_Q_NONE, 3, v->rotating_mass_factor);
 	bc_out_num(d, r, "drag_factor", "Aero drag factor C", BC_Q_DRAG, 5,
 		   c->vdoc.has_aero ? v->drag_c_kg_per_m : BC_NAN);
+	if (bc_aero_moves_loads(v)) {
+		/* SPEC 4.17: only where the file gives a downforce or a drag height */
+		struct bc_onode *ao = bc_out_obj(d, r, "aero", "Aero: downforce F_L = K v^2 and drag");
+
+		bc_out_num(d, ao, "drag_factor", "drag factor C", BC_Q_DRAG, 5, v->drag_c_kg_per_m);
+		bc_out_num(d, ao, "downforce_factor", "downforce factor K", BC_Q_DRAG, 5,
+			   v->aero.lift_k[0] + v->aero.lift_k[1]);
+		bc_out_num(d, ao, "balance", "balance (front share of F_L)", BC_Q_NONE, 4,
+			   v->aero.downforce ? v->aero.balance : BC_NAN);
+		bc_out_num(d, ao, "centre_of_pressure", "centre of pressure (behind the front axle)", BC_Q_LENGTH, 4,
+			   v->aero.downforce ? (1 - v->aero.balance) * v->wheelbase_m : BC_NAN);
+		bc_out_num(d, ao, "drag_height", "drag height h_D (- : the CG height)", BC_Q_LENGTH, 3,
+			   v->aero.has_drag_height ? v->aero.drag_height_m : BC_NAN);
+	}
+	if (v->friction.nspeed > 0 || v->friction.has_slope) {
+		struct bc_onode *fo = bc_out_obj(d, r, "friction", "Tyre friction factor against speed");
+
+		if (v->friction.has_slope) {
+			bc_out_num(d, fo, "speed_slope", "slope [s/m]", BC_Q_NONE, 6, v->friction.slope_spm);
+		} else {
+			struct bc_onode *tab = bc_out_arr(d, fo, "speed_table", "factor by speed");
+			int k;
+
+			for (k = 0; k < v->friction.nspeed; k++) {
+				struct bc_onode *fr = bc_out_row(d, tab);
+
+				bc_out_num(d, fr, "speed", "speed", BC_Q_SPEED, 1, v->friction.speed_mps[k]);
+				bc_out_num(d, fr, "factor", "factor", BC_Q_NONE, 4, v->friction.factor[k]);
+			}
+		}
+		bc_out_str(d, fo, "reference_load", "reference load", NULL);
+		bc_out_str(d, fo, "sensitivity", "load sensitivity", NULL);
+		bc_out_str(d, fo, "peak_load", "peak load per tyre", NULL);
+	}
 
 	arr = bc_out_arr(d, r, "loads", "Load conditions");
 	for (i = 0; i < v->nloads; i++) {

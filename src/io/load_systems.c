@@ -467,9 +467,12 @@ int bc_ld_load_friction(const struct bc_ynode *root, struct bc_vehicle_doc *d, s
 		}
 		if (bc_ld_node_qty(a, BC_DIM_SPEED, 0, &f->speed_mps[f->nspeed], e) ||
 		    bc_ld_check_range(a, f->speed_mps[f->nspeed], R_NONNEG, e) ||
-		    bc_ld_node_qty(b, BC_DIM_NONE, 0, &f->factor[f->nspeed], e) ||
-		    bc_ld_check_range(b, f->factor[f->nspeed], R_POS, e))
+		    bc_ld_node_qty(b, BC_DIM_NONE, 0, &f->factor[f->nspeed], e))
 			return -1;
+		if (!(f->factor[f->nspeed] > 0) || !isfinite(f->factor[f->nspeed])) {
+			bc_err_at(e, &b->pos, "friction.speed.table: a factor on mu must be > 0 (got '%s')", b->value);
+			return -1;
+		}
 		if (f->nspeed > 0 && !(f->speed_mps[f->nspeed] > f->speed_mps[f->nspeed - 1])) {
 			bc_err_at(e, &a->pos, "friction.speed.table: the speeds must increase row by row");
 			return -1;

@@ -405,7 +405,7 @@ rc=$?
 # FMVSS 105 (one load, no roles) and pass their own standards.
 sh scripts/design-review.sh -b "$T/bcwrap" -o "$T/shipped.csv" vehicles/
 rc=$?
-[ $rc -eq 1 ] && ! grep -q error "$T/shipped.csv" && [ "$(wc -l <"$T/shipped.csv")" -eq 9 ] && ok ||
+[ $rc -eq 1 ] && ! grep -q error "$T/shipped.csv" && [ "$(wc -l <"$T/shipped.csv")" -eq 10 ] && ok ||
 	bad "design-review over vehicles/: exit $rc $(cat "$T/shipped.csv")"
 grep -q '^"vehicles/mining-truck.yaml",,,,,"n/a: [^"]*",,,"msha-57.14101:pass"' "$T/shipped.csv" && ok || bad "review mining truck: $(cat "$T/shipped.csv")"
 grep -q '^"vehicles/gillespie-car.yaml",.*,true,.*"fmvss105-gillespie:pass; ece-r13h:fail"' "$T/shipped.csv" && ok || bad "review gillespie car"
@@ -1741,5 +1741,105 @@ jcheck "bar rear line per pedal force" "$T/pbb.json" pressure_rear_per_pedal_for
 jcheck "bar front line per pedal force" "$T/pbb.json" pressure_per_pedal_force \
 	"$(awk -v b="$($JGET "$T/pbb.json" boost_ratio)" 'BEGIN { printf "%.12g", b * 3.03 * 0.55 / (3.14159265358979 / 4 * 0.019 * 0.019) }')" 1e-6
 jcheck "bar booster share" "$T/pbb.json" balance_bar.front_share 0.55 1e-12
+# ---- SPEC 4.17: loads and lock limits at a speed ----
+# The PoliTo FSAE car (vehicles/polito-fsae.yaml, luisdamed/Braking_systems
+# ideal_braking.m) with g0: the ideal share at 40 km/h is 0.630807 on mu 1.0
+# and 0.695069 on mu 1.4 (the script, with g = 9.81: 0.6308, 0.6951); at
+# 110 km/h on mu 1.4, 2.52446 g, N_f 3078.70 N, N_r 1350.97 N [2.524 g, 3079.3,
+# 1351.3 N], share 0.695018. The script's deceleration subtracts the drag
+# (Fx1 + Fx2 - F_drag); SPEC 4.17's balance m a = X + F_D adds it, so its
+# printed 2.524 g is the same number only because both round alike.
+PF=vehicles/polito-fsae.yaml
+run_json "bias 40 mu 1" "$T/b1.json" bias $PF --mu 1.0 --speed 40km/h
+jcheck "bias 40 mu 1 share" "$T/b1.json" rows.0.ideal_front_share 0.630807 5e-7
+run_json "bias 40 mu 1.4" "$T/b2.json" bias $PF --mu 1.4 --speed 40km/h
+jcheck "bias 40 mu 1.4 share" "$T/b2.json" rows.0.ideal_front_share 0.695069 5e-7
+run_json "bias 110" "$T/b3.json" bias $PF --mu 1.4 --speed 110km/h --match-speed 110km/h --match-mu 1.4
+jcheck "bias 110 decel" "$T/b3.json" rows.0.deceleration 24.7565 5e-5        # 2.52446 g
+jcheck "bias 110 N_f" "$T/b3.json" rows.0.axles.0.load 3078.70 0.005
+jcheck "bias 110 N_r" "$T/b3.json" rows.0.axles.1.load 1350.97 0.005
+jcheck "bias 110 share" "$T/b3.json" rows.0.ideal_front_share 0.695018 5e-7
+jcheck "bias 110 friction" "$T/b3.json" rows.0.axles.1.friction 1.4 1e-12
+# the bar setting that meets that point, and the file's 0.55 there (rear first)
+jcheck "bias 110 match" "$T/b3.json" match.bar_front_share 0.586565 5e-7
+jcheck "bias 110 row bar" "$T/b3.json" rows.0.bar_front_share 0.586565 5e-7
+jstr "bias 110 match in range" "$T/b3.json" match.beyond_range false
+jcheck "bias 110 efficiency at 0.55" "$T/b3.json" rows.0.efficiency 0.94223 5e-6
+jstr "bias 110 rear first" "$T/b3.json" rows.0.limiting_axle rear
+jcheck "bias 110 downforce" "$T/b3.json" rows.0.downforce 1732.8395 1e-3   # 0.58 x 3.2 x (110/3.6)^2
+jcheck "bias 110 drag" "$T/b3.json" rows.0.drag 606.4938 1e-3              # 0.58 x 1.12 x (110/3.6)^2
+# drag at 0.6 m: 0.663146 [0.6632]
+run_json "bias drag height" "$T/b4.json" bias $PF --mu 1.4 --speed 110km/h --set aero.drag_height=0.6m
+jcheck "bias drag height share" "$T/b4.json" rows.0.ideal_front_share 0.663146 5e-7
+# the same point from ideal --speed: the lockup lines meet there
+run_json "ideal speed" "$T/is.json" ideal $PF --speed 110km/h --mu 1.4
+jcheck "ideal speed meet Ff" "$T/is.json" lockup.0.meet_front_force "$(awk 'BEGIN { printf "%.9g", 1.4 * 3078.6984535519 }')" 1e-4
+jcheck "ideal speed downforce front" "$T/is.json" aero.axles.0.downforce 814.43457 1e-4
+# the installed lock on mu 1.4 at 110 km/h: X at the rear's lock / X at the ideal point
+run_json "efficiency speed vs mu" "$T/es.json" efficiency $PF --vs-mu --speed 110km/h --mu-max 1.4 --mu-step 0.7
+jcheck "efficiency speed mu 1.4" "$T/es.json" rows.1.efficiency 0.94223 5e-6
+jcheck "efficiency speed decel max" "$T/es.json" rows.1.deceleration_max \
+	"$(awk -v z="$($JGET "$T/es.json" rows.1.z_max)" 'BEGIN { printf "%.12g", (z * 275 * 9.80665 + 606.49382716) / 275 }')" 1e-6
+jcheck "efficiency speed = bias" "$T/es.json" rows.1.z_max "$($JGET "$T/b3.json" rows.0.z_max)" 1e-12
+# against pressure, eta = u / max f_j never above 1 with downforce
+run_json "efficiency speed vs p" "$T/ep.json" efficiency $PF --speed 110km/h --pressure-step 250kPa --pressure-max 5MPa
+n=0; badeta=0
+while :; do
+	e=$($JGET "$T/ep.json" rows.$n.efficiency 2>/dev/null) || break
+	[ -z "$e" ] && break
+	u=$($JGET "$T/ep.json" rows.$n.utilisation)
+	z=$($JGET "$T/ep.json" rows.$n.z)
+	awk -v e="$e" -v u="$u" -v z="$z" 'BEGIN { exit !(e <= 1 + 1e-12 && u < z) }' || badeta=1
+	n=$((n + 1))
+done
+[ $n -ge 10 ] && [ $badeta -eq 0 ] && ok || bad "efficiency at speed: $n rows, eta <= 1 and u < z: $badeta"
+# the invariant: beta = b/L with the drag through the CG gives the ideal
+# share b/L + mu f_v h/L at every speed, as if there were no aero
+INV="aero={drag_factor: 0.6496 kg/m, downforce_factor: 1.856 kg/m, balance: 0.4701639344262295}"
+for sv in "0 1.0" "60 0.8" "150 1.4" "200 1.7"; do
+	set -- $sv
+	run_json "invariant $1 $2" "$T/inv.json" bias $PF --speed ${1}km/h --mu $2 --set "$INV"
+	jcheck "invariant $1 $2" "$T/inv.json" rows.0.ideal_front_share "$(awk -v m=$2 'BEGIN { printf "%.15g", 0.4701639344262295 + m * 0.245 / 1.525 }')" 1e-12
+done
+run_json "invariant friction" "$T/inv.json" bias $PF --speed 100km/h --mu 1.5 --set "$INV" \
+	--set 'friction={speed: {table: [[0 km/h, 1], [200 km/h, 0.88]]}}'
+jcheck "invariant friction" "$T/inv.json" rows.0.ideal_front_share "$(awk 'BEGIN { printf "%.15g", 0.4701639344262295 + 1.5 * 0.94 * 0.245 / 1.525 }')" 1e-12
+jcheck "friction factor at 100 km/h" "$T/inv.json" rows.0.axles.0.friction 1.41 1e-12   # 1.5 x 0.94
+# the forms of one downforce agree: {force, speed}, the factor, a centre of pressure
+run_json "downforce factor" "$T/df1.json" bias $PF --speed 110km/h --mu 1.2 --set 'aero={downforce_factor: 1.856 kg/m, balance: 0.47}'
+run_json "downforce force" "$T/df2.json" bias $PF --speed 110km/h --mu 1.2 \
+	--set 'aero={downforce: {force: 1732.83950617284 N, speed: 110 km/h}, balance: 0.47}'
+run_json "downforce cop front" "$T/df3.json" bias $PF --speed 110km/h --mu 1.2 \
+	--set 'aero={downforce_factor: 1.856 kg/m, centre_of_pressure: {from: front, distance: 0.80825 m}}'
+run_json "downforce cop rear" "$T/df4.json" bias $PF --speed 110km/h --mu 1.2 \
+	--set 'aero={downforce_factor: 1.856 kg/m, centre_of_pressure: {from: rear, distance: 0.71675 m}}'
+x=$($JGET "$T/df1.json" rows.0.ideal_front_share)
+for f in df2 df3 df4; do jcheck "downforce forms $f" "$T/$f.json" rows.0.ideal_front_share "$x" 1e-12; done
+# zero downforce and a drag height at the CG height are neutral (1e-9)
+for sp in 0 80; do
+	run_json "no aero $sp" "$T/na1.json" efficiency $PF --vs-mu --speed ${sp}km/h --set 'aero={drag_factor: 0.6496 kg/m}'
+	run_json "neutral aero $sp" "$T/na2.json" efficiency $PF --vs-mu --speed ${sp}km/h \
+		--set 'aero={drag_factor: 0.6496 kg/m, downforce_factor: 0 kg/m, balance: 0.3, drag_height: 0.245 m}'
+	for k in rows.4.efficiency rows.9.z_max rows.9.lock_pressure_rear; do
+		x=$($JGET "$T/na1.json" $k)
+		jcheck "neutral aero $sp $k" "$T/na2.json" $k "$x" "$(awk -v x="$x" 'BEGIN { print (x < 0 ? -x : x) * 1e-9 }')"
+	done
+done
+# --speed 0 is the analysis at rest: the same rows as without --speed
+bc efficiency $PF --vs-mu -f csv | sed -n '/^mu,/,$p' >"$T/s0a.csv"
+bc efficiency $PF --vs-mu --speed 0km/h -f csv | sed -n '/^mu,/,$p' | cut -d, -f1-5,7- >"$T/s0b.csv"
+cmp -s "$T/s0a.csv" "$T/s0b.csv" && ok || bad "efficiency --speed 0 differs from the analysis at rest"
+expect_usage "speed combination" "not modelled" ideal vehicles/tractor-semitrailer-3s2.yaml --speed 80km/h \
+	--set 'aero={drag_factor: 3 kg/m, drag_height: 2 m}'
+expect_usage "bias combination" "bias" bias vehicles/tractor-semitrailer-3s2.yaml
+expect_usage "match without bar" "balance_bar" bias vehicles/gillespie-car.yaml --match-speed 50km/h --match-mu 1
+expect_usage "match half" "go together" bias $PF --match-speed 50km/h
+expect_usage "speed and sweep" "not both" bias $PF --speed 50km/h --speed-max 100km/h
+expect_usage "speed risk" "lockup-risk" efficiency vehicles/gillespie-car.yaml --lockup-risk --monte-carlo 10 --road-mu 0.5 --speed 10km/h
+expect_usage "lift off at speed" "no load" bias $PF --speed 200km/h --set 'aero={downforce_factor: -2 kg/m, balance: 0}'
+# the default sweep: 0 to 200 km/h by 10, mu 1
+run_json "bias default" "$T/bd.json" bias $PF
+jcheck "bias default last speed" "$T/bd.json" rows.20.speed 55.5555555556 1e-9
+$JGET "$T/bd.json" rows.21.speed >/dev/null 2>&1 && bad "bias default: more than 21 rows" || ok
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
