@@ -115,7 +115,7 @@ static double circuit_pressure_for(const struct bc_vehicle *v, int c, double for
 	}
 	for (j = 0; j < v->naxles; j++)
 		if (v->axle[j].circuit == c && v->axle[j].valved && v->valve.present && !(v->valve.slope > 0) &&
-		    hi > v->valve.knee_pa)
+		    hi >= v->valve.knee_pa)
 			return BC_NAN;
 	return hi;
 }

@@ -307,59 +307,12 @@ static uint64_t rng = 0x2545f4914f6cdd1dULL;
 
 static double urand(void)
 {
-	rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
-	return (double)(rng >> 11) / 9007199254740992.0;
+	return bc_test_urand(&rng);
 }
 
-/* n axles, the first n1 on the first support; shares and c_j random (c_j
- * summing to 0 on a group), gains, push-outs and tyres random; a load with
- * its CG between the supports. */
 static void random_vehicle(struct bc_vehicle *v, struct bc_load *ld)
 {
-	int n = 2 + (int)(urand() * 4), n1 = n > 2 && urand() < 0.3 ? 2 : 1, j, s;
-	double x = 0;
-
-	memset(v, 0, sizeof *v);
-	memset(ld, 0, sizeof *ld);
-	v->naxles = n;
-	for (j = 0; j < n; j++) {
-		struct bc_axle *a = &v->axle[j];
-
-		a->count = 2;
-		a->type = BC_BRAKE_GAIN;
-		a->gain_m3 = (0.5 + urand()) * 1e-3;
-		a->brake_factor = BC_NAN;
-		a->tire_radius_m = 0.3 + 0.3 * urand();
-		a->pushout_pa = urand() < 0.5 ? 0 : 50e3 * urand();
-		a->support = a->circuit = j < n1 ? 0 : 1;
-		a->valved = a->support == 1;
-		x += j == 0 ? 0 : j == n1 ? 2.5 + 3 * urand() : 1.0 + 0.5 * urand();
-		a->position_m = x;
-	}
-	for (s = 0; s < 2; s++) {
-		int first = s == 0 ? 0 : n1, m = s == 0 ? n1 : n - n1;
-		double ssum = 0, csum = 0;
-
-		for (j = first; j < first + m; j++) {
-			v->axle[j].share = m == 1 ? 1 : 0.5 + urand();
-			v->axle[j].transfer_c = m == 1 ? 0 : 0.4 * urand() - 0.2;
-			ssum += v->axle[j].share;
-			csum += v->axle[j].transfer_c;
-		}
-		for (j = first; j < first + m; j++) {
-			v->axle[j].share /= ssum;
-			v->axle[j].transfer_c -= csum / m;
-		}
-	}
-	ck_assert_int_eq(bc_supports_resolve(v), BC_OK);
-	v->rotating_mass_factor = 1;
-	ld->name = "r";
-	ld->mass_kg = (5e3 + 3e4 * urand()) / BC_G0 * 10;
-	ld->h_m = 0.5 + 1.0 * urand();
-	ld->static_n[0] = bc_load_weight(ld) * (0.3 + 0.4 * urand());
-	ck_assert_int_eq(bc_load_resolve(ld, v->wheelbase_m), BC_OK);
-	v->loads = ld;
-	v->nloads = 1;
+	bc_test_random_vehicle(v, ld, &rng);
 }
 
 START_TEST(random_vehicles)
