@@ -29,7 +29,14 @@ struct stop_args {
 	enum bc_limited_by p_max_by;
 	const char *failed;         /* --circuit-failure's circuit or axle */
 	char state_name[64];
+	bool surface_at_speed;      /* --mu follows the lock limit at each speed (SPEC 4.17) */
 };
+
+/* SPEC 4.17 in use: the stop gains its force and energy terms. */
+static bool speed_terms_used(const struct bc_vehicle *v)
+{
+	return bc_aero_moves_loads(v) || v->rolling_split || v->friction.nspeed > 0 || v->friction.has_slope;
+}
 
 /* What reached each brake (SPEC 4.13): the stop's `axles` and
  * `application_pressure`. */
@@ -181,9 +188,21 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 		*fb = bc_total_force(v, a->value);
 		applied_at(v, a->value, BC_LIM_NONE, ap);
 		break;
-	case O_MU:
-		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, a->value, &mp) != BC_OK ||
-		    bc_unlocked_application(v, ld, a->value, a->p_max, a->p_max_by, &app) != BC_OK) {
+	case O_MU: {
+		/* at the initial speed's loads and friction when the lock limit
+		 * follows the speed (SPEC 4.17) */
+		struct bc_load ldv;
+		struct bc_speed_terms t;
+		double mu = a->value;
+
+		if (a->surface_at_speed) {
+			if (bc_cli_load_at_speed(c, ld, a->speed, &ldv, &t))
+				return -1;
+			ld = &ldv;
+			mu *= t.friction_factor;
+		}
+		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK ||
+		    bc_unlocked_application(v, ld, mu, a->p_max, a->p_max_by, &app) != BC_OK) {
 			bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g", a->value);
 			return -1;
 		}
@@ -207,6 +226,7 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 			ap->by[j] = app.by[j];
 		}
 		break;
+	}
 	default:
 		bc_err_set(&c->e, "say how hard it brakes: --decel, --force, --pressure, --pedal-force or --mu");
 		return -1;
@@ -401,6 +421,8 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	struct bc_onode *r = &d->root;
 	const char *limiting;
 	struct applied ap, api;
+	struct bc_vehicle vna;
+	const struct bc_vehicle *vstop;
 	enum bc_status st;
 	int i;
 
@@ -409,6 +431,7 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	if (bc_cli_parse(c, argc, argv, bc_stop_optset.defs, bc_stop_optset.n, stop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
+	vstop = v;
 	if (resolve_failure(c, &a))
 		return BC_EXIT_USAGE;
 	if (BC_SEEN(&a, O_WET) && bc_cli_wet_road(c, "stop --wet-road"))
@@ -444,6 +467,21 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 		if (BC_SEEN(&a, O_RISE))
 			in.resp[i].rise_s = a.rise;
 	}
+	/* SPEC 4.17: on a surface the brake force follows the lock limit at
+	 * each speed where downforce, a drag height or the friction moves it */
+	a.surface_at_speed = a.mode == O_MU && a.state == BC_STATE_SERVICE &&
+			     ((in.aero && bc_aero_moves_loads(v)) || v->friction.nspeed > 0 || v->friction.has_slope);
+	if (a.surface_at_speed && !in.aero) {
+		/* --no-aero: the friction alone moves the limit */
+		vna = *v;
+		memset(&vna.aero, 0, sizeof vna.aero);
+		vna.drag_c_kg_per_m = 0;
+		vstop = &vna;
+	}
+	if (a.surface_at_speed) {
+		in.surface_mu = a.value;
+		in.surface_p_max_pa = a.p_max;
+	}
 	ini = in;
 	limiting = NULL;
 	if (a.state != BC_STATE_SERVICE) {
@@ -457,14 +495,21 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	} else if (brake_force(c, &a, &in.brake_force_n, &in, &limiting, &ap)) {
 		return BC_EXIT_USAGE;
 	}
-	st = bc_stop(v, c->load, &in, &o);
+	st = bc_stop(vstop, c->load, &in, &o);
 	if (st == BC_ENOSTOP) {
-		if (!isnan(o.terminal_speed_mps))
+		if (!isnan(o.stop_speed_mps))
+			bc_err_set(&c->e, "the vehicle cannot stop: at %.2f km/h the retarding force is <= 0 "
+				   "(brakes, rolling and drag against the grade)", o.stop_speed_mps * 3.6);
+		else if (!isnan(o.terminal_speed_mps))
 			bc_err_set(&c->e, "the vehicle cannot stop: on this grade it only slows to %.2f km/h "
 				   "(brakes and drag balance the downhill force)", o.terminal_speed_mps * 3.6);
 		else
 			bc_err_set(&c->e, "the vehicle cannot stop: the brakes do not hold it on this grade "
 				   "(retarding force %.1f N <= 0)", o.f0_n);
+		return BC_EXIT_USAGE;
+	}
+	if (st == BC_ENOROOT && a.surface_at_speed) {
+		bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g at %.2f km/h", a.value, a.speed * 3.6);
 		return BC_EXIT_USAGE;
 	}
 	if (st != BC_OK) {
@@ -530,6 +575,26 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	bc_out_num(d, r, "power_initial", "Brake power at application", BC_Q_POWER, 1, o.power_initial_w);
 	bc_out_num(d, r, "power_mean", "Mean brake power", BC_Q_POWER, 1, o.power_mean_w);
 	bc_out_num(d, r, "mfdd", "MFDD (ECE R13 / ISO 611)", BC_Q_ACCEL, 3, o.mfdd_mps2);
+	if (speed_terms_used(v)) {
+		/* SPEC 4.17's force balance and energy terms */
+		bc_out_num(d, r, "downforce_initial", "Downforce at the initial speed", BC_Q_FORCE, 1,
+			   o.downforce_initial_n);
+		bc_out_num(d, r, "rolling_force_initial", "Rolling resistance at the initial speed", BC_Q_FORCE, 1,
+			   o.rolling_force_initial_n);
+		bc_out_num(d, r, "brake_force_final", "Brake force at the final speed", BC_Q_FORCE, 1,
+			   o.brake_force_final_n);
+		bc_out_num(d, r, "deceleration_final", "Brake-only deceleration at the final speed", BC_Q_ACCEL, 3,
+			   o.brake_force_final_n / o.mass_eff_kg);
+		if (a.mode == O_MU && a.state == BC_STATE_SERVICE)
+			bc_out_str(d, r, "limiting_axle_final", "Axle that limits at the final speed",
+				   o.limiting_final >= 0 ? v->axle[o.limiting_final].name : NULL);
+		bc_out_num(d, r, "rolling_energy", "Energy taken by rolling resistance", BC_Q_ENERGY, 1,
+			   o.rolling_energy_j);
+		bc_out_num(d, r, "drag_energy", "Energy taken by drag", BC_Q_ENERGY, 1, o.drag_energy_j);
+		bc_out_num(d, r, "potential_energy", "Potential energy released (downhill)", BC_Q_ENERGY, 1,
+			   o.potential_energy_j);
+		bc_out_str(d, r, "integration", "Full-force phase", o.quadrature ? "quadrature in speed" : "closed form");
+	}
 	put_applied(c, &a, &ap);
 	if (bc_is_combination(v)) {
 		/* SPEC 4.15: the couplings at the brake-only deceleration; on a

@@ -14,6 +14,7 @@
 #include "bc_speed.h"
 #include "bc_combination.h"
 #include "bc_ode.h"
+#include "bc_quad.h"
 #include "bc_simulate.h"
 #include "bc_stop.h"
 #include "bc_proportion.h"

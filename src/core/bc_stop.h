@@ -10,6 +10,11 @@ struct bc_stop_in {
 	double grade;             /* tan(theta), + uphill */
 	bool aero, rolling;
 	double share[BC_MAX_AXLES];            /* each axle's of brake_force_n, for its response */
+	/* SPEC 4.17: with surface_mu > 0 the brake force at each speed is the
+	 * largest wheels-unlocked one on that surface at that speed (loads and
+	 * friction at the speed, bc_load_at_speed), its application pressure
+	 * capped at surface_p_max_pa; brake_force_n is then ignored */
+	double surface_mu, surface_p_max_pa;
 	struct bc_response resp[BC_MAX_AXLES]; /* equal for all when given once */
 };
 /* The two-axle split: share[0] = s, share[1] = 1 - s. */
@@ -46,6 +51,16 @@ struct bc_stop_out {
 	double power_initial_w, power_mean_w;
 	double mfdd_mps2;         /* NaN when the run does not pass 0.1 v0 */
 	double terminal_speed_mps;/* NaN unless F0 < 0 with aero */
+	/* SPEC 4.17's terms: rolling (f0 + f2 v^2)(W cos th + F_L), drag C v^2,
+	 * the potential energy released (-W sin th s); the brake force and its
+	 * limiting axle at the final speed (-1: none), the downforce and rolling
+	 * force at the initial speed; quadrature: the full-force phase was
+	 * integrated in speed (no closed form) */
+	double drag_energy_j, rolling_energy_j, potential_energy_j;
+	double brake_force_final_n, downforce_initial_n, rolling_force_initial_n;
+	int limiting_initial, limiting_final;
+	bool quadrature;
+	double stop_speed_mps;    /* BC_ENOSTOP with F <= 0 at this speed (NaN: otherwise) */
 };
 
 enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,

@@ -11,6 +11,7 @@
  * take over.
  */
 #include <math.h>
+#include <string.h>
 
 #include "bc_core.h"
 
@@ -19,48 +20,144 @@
 
 struct stop_sys {
 	double M, R, C, fb;
+	double D4;                /* f2 K: the v^4 term of rolling on the downforce (SPEC 4.17) */
+	double c_drag, f0, f2, w_cos, lift_k; /* rolling and drag apart, for their energies */
 	int naxles;
 	double share[BC_MAX_AXLES];
 	struct bc_response resp[BC_MAX_AXLES];
+	/* --mu at each speed (SPEC 4.17) */
+	const struct bc_vehicle *v;
+	const struct bc_load *ld;
+	double mu, p_max;
+	bool surface;
 };
 
-/* State integrated over time: speed, distance, brake energy (one array for
- * the shared integrator). */
-struct stop_state { double v, s, e; };
-#define STOP_N 3
+/* State integrated over time: speed, distance, brake, rolling and drag
+ * energy (one array for the shared integrator). */
+struct stop_state { double v, s, e, er, ed; };
+#define STOP_N 5
 
-static double brake_force_at(const struct stop_sys *y, double t)
+/* The largest wheels-unlocked brake force on the surface at speed sp, its
+ * pressure capped at p_max (SPEC 4.17); NaN where there is none. */
+static double surface_force(const struct stop_sys *y, double sp, int *limiting)
+{
+	struct bc_load ldv;
+	struct bc_speed_terms t;
+	struct bc_application app;
+
+	if (limiting)
+		*limiting = -1;
+	if (bc_load_at_speed(y->v, y->ld, fmax(sp, 0.0), &ldv, &t) != BC_OK ||
+	    bc_unlocked_application(y->v, &ldv, y->mu * t.friction_factor, y->p_max, BC_LIM_NONE, &app) != BC_OK)
+		return BC_NAN;
+	if (limiting && !app.capped)
+		*limiting = app.limiting;
+	return app.z * bc_load_weight(&ldv);
+}
+
+static double full_brake_force(const struct stop_sys *y, double sp)
+{
+	return y->surface ? surface_force(y, sp, NULL) : y->fb;
+}
+
+static double ramp_at(const struct stop_sys *y, double t)
 {
 	double f = y->share[0] * bc_response_factor(&y->resp[0], t);
 	int j;
 
 	for (j = 1; j < y->naxles; j++)
 		f += y->share[j] * bc_response_factor(&y->resp[j], t);
-	return y->fb * f;
+	return f;
+}
+
+/* Rolling resistance (f0 + f2 v^2)(W cos th + K v^2). */
+static double rolling_at(const struct stop_sys *y, double sp)
+{
+	double v2 = sp * sp;
+
+	return (y->f0 + y->f2 * v2) * (y->w_cos + y->lift_k * v2);
 }
 
 static void deriv(const void *ctx, double t, const double *x, double *d)
 {
 	const struct stop_sys *y = ctx;
-	double fb = brake_force_at(y, t);
+	double fb = y->fb * ramp_at(y, t), v2 = x[0] * x[0];
 
-	d[0] = -(fb + y->R + y->C * x[0] * x[0]) / y->M;
+	if (y->surface)
+		fb = ramp_at(y, t) * surface_force(y, x[0], NULL);
+	d[0] = -(fb + y->R + y->C * v2 + y->D4 * v2 * v2) / y->M;
 	d[1] = x[0];
 	d[2] = fb * x[0];
+	d[3] = rolling_at(y, x[0]) * x[0];
+	d[4] = y->c_drag * v2 * x[0];
 }
 
 /* One Dormand-Prince step; returns the error estimate (relative, on v and s). */
 static double dp45_step(const struct stop_sys *y, double t, const struct stop_state *x, double h,
 			struct stop_state *out)
 {
-	static const double atol[STOP_N] = { 1e-3, 1e-3, BC_INF };
-	double xa[STOP_N] = { x->v, x->s, x->e }, o[STOP_N];
+	static const double atol[STOP_N] = { 1e-3, 1e-3, BC_INF, BC_INF, BC_INF };
+	double xa[STOP_N] = { x->v, x->s, x->e, x->er, x->ed }, o[STOP_N];
 	double err = bc_dp45_step(deriv, y, t, xa, STOP_N, h, atol, o);
 
 	out->v = o[0];
 	out->s = o[1];
 	out->e = o[2];
+	out->er = o[3];
+	out->ed = o[4];
 	return err;
+}
+
+/* ---- the full-force phase in speed: s = int M v dv / F, t = int M dv / F ---- */
+
+struct quad_ctx {
+	const struct stop_sys *y;
+	double stop_speed;        /* where F <= 0 stopped it */
+};
+
+/* s, t, brake, rolling and drag energy per unit speed at speed sp */
+static int quad_fn(const void *ctx, double sp, double *q)
+{
+	const struct quad_ctx *c = ctx;
+	const struct stop_sys *y = c->y;
+	double fb = full_brake_force(y, sp), v2 = sp * sp;
+	double f = fb + y->R + y->C * v2 + y->D4 * v2 * v2;
+
+	if (!(f > 0) || !isfinite(f)) {
+		((struct quad_ctx *)c)->stop_speed = sp;
+		return -1;
+	}
+	q[0] = y->M * sp / f;
+	q[1] = y->M / f;
+	q[2] = fb * q[0];
+	q[3] = rolling_at(y, sp) * q[0];
+	q[4] = y->c_drag * v2 * q[0];
+	return 0;
+}
+
+#define STOP_QUAD_RTOL 1e-12
+
+/* From va down to vb; q = {s, t, brake, rolling, drag energy}. */
+static enum bc_status quad_phase(const struct stop_sys *y, double va, double vb, double *q, double *stop_speed)
+{
+	struct quad_ctx c = { y, BC_NAN };
+	double tmp[5];
+	enum bc_status st;
+
+	memset(q, 0, 5 * sizeof *q);
+	if (!(va > vb))
+		return BC_OK;
+	/* both ends first: a force <= 0 at the lowest speed is the usual case */
+	if (quad_fn(&c, vb, tmp) || quad_fn(&c, va, tmp)) {
+		*stop_speed = c.stop_speed;
+		return BC_ENOSTOP;
+	}
+	st = bc_quad_gk15(quad_fn, &c, vb, va, 5, 2, STOP_QUAD_RTOL, q);
+	if (st == BC_EINVAL) {
+		*stop_speed = c.stop_speed;
+		return BC_ENOSTOP;
+	}
+	return BC_OK; /* BC_ENOROOT: the budget spent, the best estimate kept */
 }
 
 /* Speeds whose crossing the stop records: the end, and MFDD's 0.8 v0 and 0.1 v0. */
@@ -72,6 +169,7 @@ struct stop_track {
 	double when[EV_N];
 	bool hit[EV_N];
 	double e_end; /* brake energy at the end */
+	double er_end, ed_end; /* rolling and drag energy there */
 };
 
 /* Record a crossing inside the accepted step (t, x) -> (t + h, xn) by bisection
@@ -105,8 +203,11 @@ static void find_crossings(const struct stop_sys *y, double t, const struct stop
 		tr->hit[i] = true;
 		tr->when[i] = t + hi;
 		tr->dist[i] = m.s;
-		if (i == EV_END)
+		if (i == EV_END) {
 			tr->e_end = m.e;
+			tr->er_end = m.er;
+			tr->ed_end = m.ed;
+		}
 	}
 }
 
@@ -193,8 +294,8 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		       const struct bc_stop_in *in, struct bc_stop_out *out)
 {
 	struct stop_sys y;
-	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0 };
-	struct stop_state x = { 0, 0, 0 };
+	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0, 0, 0 };
+	struct stop_state x = { 0, 0, 0, 0, 0 };
 	double w = bc_load_weight(ld), theta = atan(in->grade);
 	double kinks[1 + 2 * BC_MAX_AXLES], t_full = 0, approx_delay = 0, t_first = BC_INF;
 	double v0 = in->v0_mps, v1 = in->v1_mps;
@@ -213,7 +314,32 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 	/* rolling resistance (f0 + f2 v^2) W cos(theta) (SPEC 4.17): its f2
 	 * part joins the drag's v^2 term */
 	y.C = (in->aero ? v->drag_c_kg_per_m : 0.0) + (in->rolling ? v->rolling_f2_s2pm2 * w * cos(theta) : 0.0);
+	/* the rolling term counts the downforce as tyre load (SPEC 4.17):
+	 * (f0 + f2 v^2) K v^2 adds f0 K to C and f2 K v^4 */
+	y.lift_k = in->aero ? v->aero.lift_k[0] + v->aero.lift_k[1] : 0.0;
+	y.f0 = in->rolling ? v->rolling_resistance : 0.0;
+	y.f2 = in->rolling ? v->rolling_f2_s2pm2 : 0.0;
+	y.w_cos = w * cos(theta);
+	y.c_drag = in->aero ? v->drag_c_kg_per_m : 0.0;
+	if (fabs(y.lift_k) > 0)
+		y.C += y.f0 * y.lift_k;
+	y.D4 = y.f2 * y.lift_k;
+	y.v = v;
+	y.ld = ld;
+	y.mu = in->surface_mu;
+	y.p_max = in->surface_p_max_pa;
+	y.surface = in->surface_mu > 0;
 	y.fb = in->brake_force_n;
+	out->stop_speed_mps = BC_NAN;
+	out->limiting_initial = out->limiting_final = -1;
+	out->quadrature = y.surface || fabs(y.D4) > 0;
+	if (y.surface) {
+		y.fb = surface_force(&y, v0, &out->limiting_initial);
+		if (!isfinite(y.fb))
+			return BC_ENOROOT;
+	}
+	out->downforce_initial_n = y.lift_k * v0 * v0;
+	out->rolling_force_initial_n = rolling_at(&y, v0);
 	y.naxles = v->naxles;
 	kinks[nk++] = 0;
 	for (i = 0; i < v->naxles; i++) {
@@ -265,8 +391,34 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->time_s = tr.when[EV_END];
 		out->distance_m = tr.dist[EV_END];
 		out->brake_energy_j = tr.e_end;
+		out->rolling_energy_j = tr.er_end;
+		out->drag_energy_j = tr.ed_end;
+	} else if (out->quadrature) {
+		double q[5];
+
+		/* no closed form: the quadrature in speed (SPEC 4.17) */
+		out->response_time_s = t_full;
+		out->response_distance_m = x.s;
+		st = quad_phase(&y, x.v, v1, q, &out->stop_speed_mps);
+		if (st != BC_OK)
+			return st;
+		out->braking_distance_m = q[0];
+		out->braking_time_s = q[1];
+		out->distance_m = x.s + q[0];
+		out->time_s = t_full + q[1];
+		out->brake_energy_j = x.e + q[2];
+		out->rolling_energy_j = x.er + q[3];
+		out->drag_energy_j = x.ed + q[4];
+		for (i = EV_B; i < EV_N; i++) {
+			double stop_speed;
+
+			if (!tr.hit[i] && tr.speed[i] >= v1 && quad_phase(&y, x.v, tr.speed[i], q, &stop_speed) == BC_OK) {
+				tr.hit[i] = true;
+				tr.dist[i] = x.s + q[0];
+			}
+		}
 	} else {
-		double sb, tb;
+		double sb, tb, q[5];
 
 		out->response_time_s = t_full;
 		out->response_distance_m = x.s;
@@ -278,6 +430,13 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->distance_m = x.s + sb;
 		out->time_s = t_full + tb;
 		out->brake_energy_j = x.e + y.fb * sb;
+		/* the rolling and drag energies of the closed form's phase */
+		if (quad_phase(&y, x.v, v1, q, &out->stop_speed_mps) == BC_OK) {
+			out->rolling_energy_j = x.er + q[3];
+			out->drag_energy_j = x.ed + q[4];
+		} else {
+			out->rolling_energy_j = out->drag_energy_j = BC_NAN;
+		}
 		for (i = EV_B; i < EV_N; i++) {
 			if (!tr.hit[i] && tr.speed[i] >= v1) {
 				if (const_phase(y.M, out->f0_n, y.C, x.v, tr.speed[i], &sb, &tb) == BC_OK) {
@@ -287,6 +446,10 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 			}
 		}
 	}
+	out->potential_energy_j = fabs(theta) > 0 ? -w * sin(theta) * out->distance_m : 0.0;
+	out->brake_force_final_n = y.surface ? surface_force(&y, v1, &out->limiting_final) : y.fb;
+	if (!y.surface)
+		out->limiting_final = out->limiting_initial;
 	out->kinetic_energy_j = 0.5 * y.M * (v0 * v0 - v1 * v1);
 	out->power_initial_w = y.fb * v0;
 	out->power_mean_w = out->time_s > t_first ? out->brake_energy_j / (out->time_s - t_first) : BC_NAN;
