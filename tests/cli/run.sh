@@ -1841,5 +1841,67 @@ expect_usage "lift off at speed" "no load" bias $PF --speed 200km/h --set 'aero=
 run_json "bias default" "$T/bd.json" bias $PF
 jcheck "bias default last speed" "$T/bd.json" rows.20.speed 55.5555555556 1e-9
 $JGET "$T/bd.json" rows.21.speed >/dev/null 2>&1 && bad "bias default: more than 21 rows" || ok
+# ---- SPEC 4.17: stop at a speed ----
+# Gillespie example 2 with the new keys at their neutral values: 214.86 ft,
+# 4.912 s (214.7 ft, 4.908 s with 32.2 ft/s^2), the closed form to 1e-9
+NEU='aero={drag_factor: 0.00935 lbf*s^2/ft^2, downforce_factor: 0 kg/m, balance: 0.5}'
+bc stop vehicles/gillespie-light-truck.yaml --speed 60mph --force 2000lbf -f json >"$T/g2a.json"
+run_json "ex2 neutral keys" "$T/g2b.json" stop vehicles/gillespie-light-truck.yaml --speed 60mph --force 2000lbf \
+	--set "$NEU" --set 'rolling_resistance={f0: 0.0, f2: 0}' --set 'friction={speed: {table: [[0 mph, 1]]}}'
+jcheck "ex2 neutral 214.86 ft" "$T/g2b.json" distance 65.4898 0.0001
+jcheck "ex2 neutral time" "$T/g2b.json" time 4.912 0.0005
+for k in distance time brake_energy; do
+	x=$($JGET "$T/g2a.json" $k)
+	jcheck "ex2 neutral $k" "$T/g2b.json" $k "$x" "$(awk -v x="$x" 'BEGIN { print x * 1e-9 }')"
+done
+jstr "ex2 neutral closed form" "$T/g2b.json" integration "closed form"
+# --mu following the lock limit: with a constant friction table and no
+# downforce the quadrature is the closed form (1e-10)
+PFD='aero={drag_factor: 0.6496 kg/m}'
+bc stop $PF --speed 110km/h --mu 1.4 --set "$PFD" -f json >"$T/sq1.json"
+run_json "stop quadrature" "$T/sq2.json" stop $PF --speed 110km/h --mu 1.4 --set "$PFD" \
+	--set 'friction={speed: {table: [[0 km/h, 1]]}}' --rise-time 0.2s
+bc stop $PF --speed 110km/h --mu 1.4 --set "$PFD" --rise-time 0.2s -f json >"$T/sq1.json"
+jstr "stop quadrature used" "$T/sq2.json" integration "quadrature in speed"
+for k in distance time braking_distance; do
+	x=$($JGET "$T/sq1.json" $k)
+	jcheck "quadrature = closed form $k" "$T/sq2.json" $k "$x" "$(awk -v x="$x" 'BEGIN { print x * 1e-10 }')"
+done
+# the energy balance: brake + rolling + drag = kinetic + potential (1e-9)
+ebal() { # NAME FILE
+	awk -v b="$($JGET "$2" brake_energy)" -v r="$($JGET "$2" rolling_energy)" -v d="$($JGET "$2" drag_energy)" \
+		-v k="$($JGET "$2" kinetic_energy)" -v p="$($JGET "$2" potential_energy)" \
+		'BEGIN { e = (b + r + d) - (k + p); if (e < 0) e = -e; exit !(e <= 1e-9 * k) }' && ok || bad "$1: energy balance"
+}
+run_json "stop downforce mu" "$T/sd1.json" stop $PF --speed 110km/h --mu 1.4
+ebal "stop downforce mu" "$T/sd1.json"
+run_json "stop downforce rolling grade" "$T/sd2.json" stop $PF --speed 110km/h --mu 1.2 --grade -8% \
+	--set 'rolling_resistance={f0: 0.015, f2: 6.5e-6 s^2/m^2}' --rise-time 0.3s --clearance-time 0.1s
+ebal "stop downforce rolling grade" "$T/sd2.json"
+run_json "stop downforce force" "$T/sd3.json" stop $PF --speed 110km/h --force 4kN \
+	--set 'rolling_resistance={f0: 0.015, f2: 6.5e-6 s^2/m^2}'
+ebal "stop downforce force" "$T/sd3.json"
+jstr "stop f2 K quadrature" "$T/sd3.json" integration "quadrature in speed"
+# the lock limit rises with the downforce: at 110 km/h more than at the end
+awk -v a="$($JGET "$T/sd1.json" brake_force)" -v b="$($JGET "$T/sd1.json" brake_force_final)" 'BEGIN { exit !(a > 1.5 * b) }' &&
+	ok || bad "stop --mu: the downforce's brake force at speed"
+# at v0 the brake force is bias's X at the first lock (uncapped here)
+jcheck "stop --mu = bias at v0" "$T/sd1.json" brake_force \
+	"$(awk -v z="$($JGET "$T/b3.json" rows.0.z_max)" 'BEGIN { printf "%.12g", z * 275 * 9.80665 }')" 1e-6
+# stopping distance non-increasing in the downforce
+prev=1e9
+for k in 0 0.5 1 2 4; do
+	bc stop $PF --speed 120km/h --mu 1.3 --set "aero={drag_factor: 0.6496 kg/m, downforce_factor: $k kg/m, balance: 0.45}" -f json >"$T/sdk.json"
+	d=$($JGET "$T/sdk.json" distance)
+	awk -v d="$d" -v p="$prev" 'BEGIN { exit !(d <= p * (1 + 1e-12)) }' && ok || bad "stop distance rises with downforce $k: $d > $prev"
+	prev=$d
+done
+# the pressure cap: a 30 bar rating caps the lock limit at speed
+run_json "stop capped at speed" "$T/sd4.json" stop $PF --speed 110km/h --mu 1.4 --set hydraulics.max_pressure=30bar
+jstr "stop capped limiting" "$T/sd4.json" limiting_axle null
+jstr "stop capped, then the rear" "$T/sd4.json" limiting_axle_final rear
+ebal "stop capped at speed" "$T/sd4.json"
+expect_usage "stop impossible at speed" "the vehicle cannot stop" stop $PF --speed 60km/h --force 100N --grade -30% \
+	--set 'aero={downforce_factor: 1 kg/m, balance: 0.5}'
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
