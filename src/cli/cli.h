@@ -156,10 +156,11 @@ long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
 double bc_cli_step_value(long i, double step);
 
 /* cli_speed.c: the load at --speed V (SPEC 4.17), or -1 with c->e set;
- * the aero terms at that speed as an object "aero" of o. */
+ * the aero terms at that speed as an object "aero" of o (JSON only unless
+ * table: o is the document's root). */
 int bc_cli_load_at_speed(struct bc_cli *c, const struct bc_load *ld, double speed_mps, struct bc_load *out,
 			 struct bc_speed_terms *t);
-void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t);
+void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t, bool table);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
 
 /* Subcommands. */

@@ -20,19 +20,20 @@ int bc_cli_load_at_speed(struct bc_cli *c, const struct bc_load *ld, double spee
 	return -1;
 }
 
-void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t)
+void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t, bool table)
 {
-	const struct bc_vehicle *v = &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *a = bc_out_obj(d, o, "aero", "Aero at that speed");
 	static const char *const keys[] = { "downforce" };
 	static const enum bc_qty q[] = { BC_Q_FORCE };
 	const double *const vals[] = { t->lift_axle_n };
 
+	if (!table)
+		bc_out_json_only(o); /* inside a row of a table: JSON only */
+
 	bc_out_num(d, a, "downforce", "Downforce F_L", BC_Q_FORCE, 1, t->lift_total_n);
 	bc_out_num(d, a, "drag", "Drag F_D", BC_Q_FORCE, 1, t->drag_n);
 	bc_out_num(d, a, "drag_height", "Drag height h_D", BC_Q_LENGTH, 3, t->drag_height_m);
 	bc_out_num(d, a, "friction_factor", "Friction factor f_v", BC_Q_NONE, 4, t->friction_factor);
-	if (v->naxles >= 2 && c->fmt == BC_FMT_JSON)
-		bc_cli_axle_table(c, a, keys, q, 1, vals);
+	bc_cli_axle_table(c, a, keys, q, 1, vals);
 }

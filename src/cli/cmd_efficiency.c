@@ -31,6 +31,7 @@ struct eff_args {
 	struct bc_load ld_speed;
 	struct bc_speed_terms terms;
 	bool at_speed;
+	double fv;            /* the friction factor at that speed (at rest: f_v(0), 1 without one) */
 	const char *demand, *road_mu;
 };
 
@@ -151,7 +152,7 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 		struct bc_onode *row;
 		double mu = bc_cli_step_value(i, a->mu_step);
 		/* the tyres' friction at the speed: mu f_v (1 at rest) */
-		enum bc_status st = bc_efficiency_at_mu(v, a->ld, a->at_speed ? mu * a->terms.friction_factor : mu, &p);
+		enum bc_status st = bc_efficiency_at_mu(v, a->ld, mu * a->fv, &p);
 
 		p.mu = mu;
 
@@ -211,7 +212,7 @@ struct eff_mc {
 	struct eff_dist demand, road_mu;
 	int stride;           /* q per mu: 3, and 3 more on a combination */
 	bool at_speed;        /* each sample's load at this speed (SPEC 4.17) */
-	double speed_mps;
+	double speed_mps, fv; /* fv: the friction factor at rest (1 without one) */
 };
 
 struct eff_scratch {
@@ -246,6 +247,10 @@ static int eval_vs_mu(const void *ctx, void *scratch, uint64_t i, double *q)
 		ld = &ldv;
 		for (k = 0; k < m->nmu; k++)
 			mu_speed[k] = m->mu[k] * t.friction_factor;
+		mu = mu_speed;
+	} else if (fabs(m->fv - 1) > 0) {
+		for (k = 0; k < m->nmu; k++)
+			mu_speed[k] = m->mu[k] * m->fv;
 		mu = mu_speed;
 	}
 	if (m->stride > 3) {
@@ -342,6 +347,7 @@ static int vs_mu_mc(struct bc_cli *c, struct eff_args *a, long n)
 	m.nmu = n;
 	m.at_speed = a->at_speed;
 	m.speed_mps = a->speed_mps;
+	m.fv = a->fv;
 	m.stride = bc_is_combination(&c->vdoc.v) ? 6 : 3;
 	for (k = 0; k < n; k++)
 		m.mu[k] = bc_cli_step_value(k + 1, a->mu_step);
@@ -602,6 +608,7 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 	if (bc_cli_mc_setup(c, &a.mc, false))
 		return BC_EXIT_USAGE;
 	a.ld = c->load;
+	a.fv = bc_friction_speed_factor(&c->vdoc.v, 0);
 	if (BC_SEEN(&a, O_SPEED)) {
 		if (BC_SEEN(&a, O_RISK)) {
 			bc_err_set(&c->e, "--speed does not go with --lockup-risk (its demand is at rest)");
@@ -611,6 +618,7 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 			return BC_EXIT_USAGE;
 		a.ld = &a.ld_speed;
 		a.at_speed = true;
+		a.fv = a.terms.friction_factor;
 	}
 	if (BC_SEEN(&a, O_RISK))
 		return lockup_risk(c, &a);

@@ -67,7 +67,7 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 	const struct bc_vehicle *v = &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *arr, *row;
-	double L = v->wheelbase_m, phi = bc_installed_share_low(v), fv = 1, n_total;
+	double L = v->wheelbase_m, phi = bc_installed_share_low(v), fv = bc_friction_speed_factor(v, 0), n_total;
 	bool linear = bc_installed_is_linear(v), at_speed = BC_SEEN(a, O_SPEED);
 	struct bc_speed_terms t;
 	struct bc_load ldv;
@@ -86,13 +86,13 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 	bc_out_str(d, o, "load", "Load", ld->name);
 	if (at_speed) {
 		bc_out_num(d, o, "speed", "Speed", BC_Q_SPEED, 1, a->speed_mps);
-		bc_cli_speed_aero(c, o, &t);
+		bc_cli_speed_aero(c, o, &t, o == &d->root);
 	}
 	bc_out_num(d, o, "installed_front_share", "Installed front share (low pressure)", BC_Q_NONE, 4, phi);
 	bc_out_num(d, o, "critical_z", "Critical deceleration z_c (both axles lock)", BC_Q_Z, 4,
 		   linear && !bc_is_combination(v) ? bc_critical_z(ld, L, phi) : BC_NAN);
 	/* a combination lifts off where its balance says (the rows end there) */
-	bc_out_num(d, o, "liftoff_z", "Rear lift-off at z = a/h", BC_Q_Z, 4,
+	bc_out_num(d, o, "liftoff_z", at_speed ? "Rear lift-off at that speed" : "Rear lift-off at z = a/h", BC_Q_Z, 4,
 		   bc_is_combination(v) ? BC_NAN : ld->a_m / ld->h_m);
 	arr = bc_out_arr(d, o, "rows", "Ideal distribution");
 	for (i = 0; i <= nrows; i++) {

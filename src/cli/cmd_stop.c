@@ -587,7 +587,8 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 			   o.brake_force_final_n / o.mass_eff_kg);
 		if (a.mode == O_MU && a.state == BC_STATE_SERVICE)
 			bc_out_str(d, r, "limiting_axle_final", "Axle that limits at the final speed",
-				   o.limiting_final >= 0 ? v->axle[o.limiting_final].name : NULL);
+				   !a.surface_at_speed ? limiting
+				   : o.limiting_final >= 0 ? v->axle[o.limiting_final].name : NULL);
 		bc_out_num(d, r, "rolling_energy", "Energy taken by rolling resistance", BC_Q_ENERGY, 1,
 			   o.rolling_energy_j);
 		bc_out_num(d, r, "drag_energy", "Energy taken by drag", BC_Q_ENERGY, 1, o.drag_energy_j);
