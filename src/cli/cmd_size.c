@@ -4,21 +4,23 @@
 
 #include "cli.h"
 
-enum { O_SHARE = 1, O_IDEAL_AT, O_STANDARD, O_BOOSTER_FAILURE, O_PEDAL_LIMIT, O_MU, O_AXLE };
+enum { O_SHARE = 1, O_IDEAL_AT, O_STANDARD, O_BOOSTER_FAILURE, O_PEDAL_LIMIT, O_MU, O_AXLE, O_BAR, O_BAR_SHARE,
+       O_SPEED, O_TARGET, O_PEDAL };
 
 #define MAX_SIZES 64
 
 static const struct bc_optdef size_opts[] = {
 	{ "front-share", 1, O_SHARE }, { "ideal-at", 1, O_IDEAL_AT }, { "standard-sizes", 1, O_STANDARD },
 	{ "booster-failure", 0, O_BOOSTER_FAILURE }, { "pedal-force-limit", 1, O_PEDAL_LIMIT }, { "mu", 1, O_MU },
-	{ "axle", 1, O_AXLE },
+	{ "axle", 1, O_AXLE }, { "balance-bar", 0, O_BAR }, { "bar-share", 1, O_BAR_SHARE }, { "speed", 1, O_SPEED },
+	{ "target-decel", 1, O_TARGET }, { "pedal-force", 1, O_PEDAL },
 };
 
 const struct bc_optset bc_size_optset = BC_OPTSET(size_opts);
 
 struct size_args {
 	unsigned seen;
-	double share, z, pedal_limit, mu;
+	double share, z, pedal_limit, mu, bar_share, speed_mps, target, pedal;
 	double sizes[MAX_SIZES];
 	size_t nsizes;
 	const char *axle;  /* --axle NAME */
@@ -35,6 +37,10 @@ static int size_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	case O_PEDAL_LIMIT: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_limit);
 	case O_MU: return bc_cli_num(c, opt, arg, 1e-3, 2, &a->mu);
 	case O_AXLE: a->axle = arg; return 0;
+	case O_BAR_SHARE: return bc_cli_num(c, opt, arg, 1e-6, 1 - 1e-6, &a->bar_share);
+	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
+	case O_TARGET: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->target);
+	case O_PEDAL: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal);
 	case O_STANDARD:
 		if (strlen(arg) >= sizeof buf) {
 			bc_err_set(&c->e, "%s: list too long", opt);
@@ -170,6 +176,115 @@ static int booster_failure(struct bc_cli *c, const struct size_args *a)
 	return 0;
 }
 
+/* The nearest of the standard sizes to d. */
+static double nearest_size(const struct size_args *a, double d)
+{
+	size_t i, best = 0;
+
+	for (i = 1; i < a->nsizes; i++)
+		if (fabs(a->sizes[i] - d) < fabs(a->sizes[best] - d))
+			best = i;
+	return a->sizes[best];
+}
+
+/* size --balance-bar (SPEC 4.17): the bar setting that gives the front share
+ * with the file's master cylinders; the rear bore that gives it at
+ * --bar-share with the front bore, the nearest standard size and the
+ * setting it needs; with --target-decel and --pedal-force the pedal ratio
+ * that reaches that deceleration at that force with the bar so set. */
+static int balance_bar(struct bc_cli *c, struct size_args *a)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+	struct bc_doc *d = &c->doc;
+	struct bc_onode *r = &d->root;
+	double s, k, af, dr, pr = BC_NAN, pf_line = BC_NAN, pr_line = BC_NAN;
+	double S = BC_SEEN(a, O_BAR_SHARE) ? a->bar_share : 0.5;
+
+	if (!v->hyd.bar.present)
+		return bc_cli_needs(c, "size --balance-bar", "hydraulics.balance_bar"), -1;
+	if (BC_SEEN(a, O_TARGET) != BC_SEEN(a, O_PEDAL)) {
+		bc_err_set(&c->e, "size --balance-bar: --target-decel and --pedal-force go together");
+		return -1;
+	}
+	if (BC_SEEN(a, O_IDEAL_AT)) {
+		/* the ideal point at deceleration Z ((X + F_D) / m at --speed) */
+		struct bc_load ldv;
+		struct bc_speed_terms t;
+		struct bc_ideal_point ip;
+		double x;
+
+		if (bc_cli_load_at_speed(c, c->load, BC_SEEN(a, O_SPEED) ? a->speed_mps : 0, &ldv, &t))
+			return -1;
+		x = a->z * ldv.mass_kg - t.drag_n;
+		if (!(x > 0) || bc_ideal_at(v, &ldv, x / bc_load_weight(&ldv), &ip) != BC_OK) {
+			bc_err_set(&c->e, "--ideal-at: no ideal distribution at %.3f m/s^2", a->z);
+			return -1;
+		}
+		a->share = ip.front_share;
+	} else if (BC_SEEN(a, O_SPEED)) {
+		bc_err_set(&c->e, "--speed goes with --ideal-at");
+		return -1;
+	}
+	if (bc_bar_setting_for_share(v, a->share, &s, &k) != BC_OK) {
+		bc_err_set(&c->e, "size --balance-bar: no bar setting gives a front share of %.4f (both circuits "
+			   "must brake)", a->share);
+		return -1;
+	}
+	af = bc_piston_area(1, v->hyd.bar.front_mc_m);
+	/* the rear bore with k = (1 - S) A_f / (S A_r) at the bar's share S */
+	dr = v->hyd.bar.front_mc_m * sqrt((1 - S) / (S * k));
+	if (BC_SEEN(a, O_TARGET)) {
+		/* the bar at s: Pa for X = m D, pushrod s F = Pa A_f */
+		struct bc_vehicle w = *v;
+		struct bc_hydraulics h;
+		double pa, fin;
+
+		w.hyd.bar.front_share = s;
+		w.hyd.bar.k = k;
+		w.hyd.mc_diameter_m = w.hyd.bar.front_mc_m / sqrt(s);
+		h = w.hyd;
+		h.pedal_ratio = 1;
+		if (!(a->target > 0) || !(a->pedal > 0) ||
+		    bc_pressure_for_force(&w, a->target * c->load->mass_kg, &pa) != BC_OK ||
+		    bc_pedal_for_pressure(&h, pa, &fin) != BC_OK) {
+			bc_err_set(&c->e, "size --balance-bar: the brakes cannot give %.4g m/s^2 (or the pedal force is "
+				   "not > 0)", a->target);
+			return -1;
+		}
+		pr = fin / a->pedal;
+		pf_line = pa;
+		pr_line = k * pa;
+	}
+	bc_out_str(d, r, "load", "Load", c->load->name);
+	if (BC_SEEN(a, O_IDEAL_AT))
+		bc_out_num(d, r, "ideal_at", "Ideal share taken at", BC_Q_ACCEL, 3, a->z);
+	bc_out_num(d, r, "front_share", "Target front share", BC_Q_NONE, 4, a->share);
+	bc_out_num(d, r, "bar_front_share", "Bar setting s with the file's bores", BC_Q_NONE, 4, s);
+	bc_out_num(d, r, "bar_ratio", "s/(1 - s)", BC_Q_NONE, 4, s / (1 - s));
+	bc_out_bool(d, r, "beyond_range", "Beyond 2:1", bc_bar_beyond_range(s));
+	bc_out_num(d, r, "rear_pressure_ratio", "Rear line per front line k", BC_Q_NONE, 4, k);
+	bc_out_num(d, r, "bar_share", "Bar share for the bore", BC_Q_NONE, 4, S);
+	bc_out_num(d, r, "front_master_cylinder_diameter", "Front master cylinder", BC_Q_SHORT, 2,
+		   v->hyd.bar.front_mc_m);
+	bc_out_num(d, r, "rear_master_cylinder_diameter", "Rear master cylinder for it", BC_Q_SHORT, 2, dr);
+	bc_out_num(d, r, "current_rear_master_cylinder_diameter", "Rear master cylinder in the file", BC_Q_SHORT, 2,
+		   v->hyd.bar.rear_mc_m);
+	if (a->nsizes) {
+		double std = nearest_size(a, dr), as = bc_piston_area(1, std);
+
+		bc_out_num(d, r, "standard_master_cylinder_diameter", "Nearest standard size", BC_Q_SHORT, 2, std);
+		bc_out_num(d, r, "standard_bar_front_share", "Bar setting it needs", BC_Q_NONE, 4, af / (af + k * as));
+	}
+	if (BC_SEEN(a, O_TARGET)) {
+		bc_out_num(d, r, "target_decel", "Target deceleration", BC_Q_ACCEL, 3, a->target);
+		bc_out_num(d, r, "pedal_force", "At pedal force", BC_Q_FORCE, 1, a->pedal);
+		bc_out_num(d, r, "pedal_ratio", "Pedal ratio", BC_Q_NONE, 4, pr);
+		bc_out_num(d, r, "pressure_front", "Front line pressure there", BC_Q_PRESSURE, 1, pf_line);
+		bc_out_num(d, r, "pressure_rear", "Rear line pressure there", BC_Q_PRESSURE, 1, pr_line);
+	}
+	return 0;
+}
+
 int cmd_size(struct bc_cli *c, int argc, char **argv)
 {
 	struct size_args a;
@@ -177,7 +292,6 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *r = &d->root;
 	double dia;
-	size_t i;
 	int ax;
 
 	memset(&a, 0, sizeof a);
@@ -186,6 +300,19 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 	if (bc_cli_no_combination(c, "size"))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
+	if (BC_SEEN(&a, O_BAR)) {
+		if (BC_SEEN(&a, O_SHARE) + BC_SEEN(&a, O_IDEAL_AT) != 1 || BC_SEEN(&a, O_BOOSTER_FAILURE) ||
+		    BC_SEEN(&a, O_AXLE) || BC_SEEN(&a, O_PEDAL_LIMIT) || BC_SEEN(&a, O_MU)) {
+			bc_err_set(&c->e, "size --balance-bar needs one of --front-share and --ideal-at (with --bar-share, "
+				   "--speed, --standard-sizes, --target-decel and --pedal-force)");
+			return BC_EXIT_USAGE;
+		}
+		return balance_bar(c, &a) ? BC_EXIT_USAGE : BC_EXIT_OK;
+	}
+	if (BC_SEEN(&a, O_BAR_SHARE) || BC_SEEN(&a, O_SPEED) || BC_SEEN(&a, O_TARGET) || BC_SEEN(&a, O_PEDAL)) {
+		bc_err_set(&c->e, "--bar-share, --speed, --target-decel and --pedal-force go with --balance-bar");
+		return BC_EXIT_USAGE;
+	}
 	if (BC_SEEN(&a, O_SHARE) + BC_SEEN(&a, O_IDEAL_AT) + BC_SEEN(&a, O_BOOSTER_FAILURE) != 1) {
 		bc_err_set(&c->e, "size needs exactly one of --front-share, --ideal-at and --booster-failure");
 		return BC_EXIT_USAGE;
@@ -229,13 +356,10 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 	bc_out_num(d, r, "current_front_share", "Front share with the file's pistons", BC_Q_NONE, 4,
 		   bc_installed_share_low(v));
 	if (a.nsizes) {
-		size_t best = 0;
+		double std = nearest_size(&a, dia);
 
-		for (i = 1; i < a.nsizes; i++)
-			if (fabs(a.sizes[i] - dia) < fabs(a.sizes[best] - dia))
-				best = i;
-		bc_out_num(d, r, "standard_piston_diameter", "Nearest standard size", BC_Q_SHORT, 2, a.sizes[best]);
-		bc_out_num(d, r, "standard_front_share", "Front share with it", BC_Q_NONE, 4, share_with(v, ax, a.sizes[best]));
+		bc_out_num(d, r, "standard_piston_diameter", "Nearest standard size", BC_Q_SHORT, 2, std);
+		bc_out_num(d, r, "standard_front_share", "Front share with it", BC_Q_NONE, 4, share_with(v, ax, std));
 	}
 	return BC_EXIT_OK;
 }

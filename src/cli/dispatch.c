@@ -47,7 +47,9 @@ static const struct bc_cmd commands[] = {
 	  "       [--pedal-force-max F] [--pedal-force-step F]\n", &bc_booster_optset },
 	{ "size", cmd_size, "rear caliper piston for a front share; master cylinder for booster failure",
 	  "brakecalc size VEHICLE.yaml (--front-share PHI | --ideal-at Z) [--axle NAME] [--standard-sizes LIST]\n"
-	  "brakecalc size VEHICLE.yaml --booster-failure [--pedal-force-limit F] [--mu MU]\n", &bc_size_optset },
+	  "brakecalc size VEHICLE.yaml --booster-failure [--pedal-force-limit F] [--mu MU]\n"
+	  "brakecalc size VEHICLE.yaml --balance-bar (--front-share PHI | --ideal-at Z [--speed V])\n"
+	  "       [--bar-share S] [--standard-sizes LIST] [--target-decel D --pedal-force F]\n", &bc_size_optset },
 	{ "check", cmd_check, "does the design comply with a standard (ECE R13-H, FMVSS 135/105, MSHA)",
 	  "brakecalc check VEHICLE.yaml [--standard NAME] [--mu MU] [--speed V] [--grade G]\n"
 	  "       [--pedal-force F] [--wet-road]\n"

@@ -43,6 +43,11 @@ double bc_speed_decel(const struct bc_load *ld, const struct bc_speed_terms *t, 
  * (share NaN) where a circuit cannot give its force or the valve's slope is
  * 0 there. */
 enum bc_status bc_bar_share_for_forces(const struct bc_vehicle *v, const double *axle_force_n, double *share);
+/* The bar setting that gives the installed front share phi at low pressure
+ * with the file's bores (SPEC 4.17): the rear line's ratio k that gives
+ * phi (on two axles K_f (1 - phi) / (phi K_r), K the supports' forces per
+ * line pressure), s = A_f / (A_f + k A_r). BC_ENOROOT where no k > 0 does. */
+enum bc_status bc_bar_setting_for_share(const struct bc_vehicle *v, double phi, double *share, double *k);
 /* s / (1 - s) outside [1/2, 2]: beyond a balance bar's usual adjustment. */
 bool bc_bar_beyond_range(double share);
 

@@ -148,3 +148,28 @@ bool bc_bar_beyond_range(double share)
 
 	return !(r >= 0.5 && r <= 2);
 }
+
+enum bc_status bc_bar_setting_for_share(const struct bc_vehicle *v, double phi, double *share, double *k)
+{
+	struct bc_vehicle w = *v;
+	double r[2][2] = { { 0, 0 }, { 0, 0 } }, num, den, af, ar; /* [support][circuit] */
+	int j;
+
+	*share = *k = BC_NAN;
+	if (!v->hyd.bar.present || !(phi > 0) || !(phi < 1))
+		return BC_EINVAL;
+	w.hyd.bar.k = 1; /* each circuit's force per unit of its own line pressure */
+	for (j = 0; j < w.naxles; j++)
+		r[bc_axle_side(&w, j)][w.axle[j].circuit == BC_FRONT ? 0 : 1] +=
+			bc_circuit_pressure(&w, w.axle[j].circuit, bc_axle_force_per_pa(&w.axle[j]));
+	/* phi = (r00 + k r01) / (r00 + r10 + k (r01 + r11)), solved for k */
+	num = r[0][0] - phi * (r[0][0] + r[1][0]);
+	den = phi * (r[0][1] + r[1][1]) - r[0][1];
+	if (!(fabs(den) > 0) || !(num / den > 0) || !isfinite(num / den))
+		return BC_ENOROOT;
+	*k = num / den;
+	af = bc_piston_area(1, v->hyd.bar.front_mc_m);
+	ar = bc_piston_area(1, v->hyd.bar.rear_mc_m);
+	*share = af / (af + *k * ar);
+	return BC_OK;
+}

@@ -1903,5 +1903,39 @@ jstr "stop capped, then the rear" "$T/sd4.json" limiting_axle_final rear
 ebal "stop capped at speed" "$T/sd4.json"
 expect_usage "stop impossible at speed" "the vehicle cannot stop" stop $PF --speed 60km/h --force 100N --grade -30% \
 	--set 'aero={downforce_factor: 1 kg/m, balance: 0.5}'
+# ---- SPEC 4.17: size --balance-bar ----
+# MIT FSAE (aaroexxt/FSAE-Brake-Optimization, sampleOutput.png), its ideal
+# front share 0.708146 (from its tyre fit's load sensitivity; SPEC 4.17's g0
+# figure) at 14.8190 m/s^2: bores 0.625/1.000 in give the bar's rear share
+# 0.513399 [0.513] and the pedal ratio 3.27341 [3.274] at 1000 N, the lines
+# at 8.04740 / 3.31663 MPa [1167.407 / 481.226 psi]. By hand: p_f = T/(2 mu A
+# r) with T = 3567.967 x 0.2032 / 2 = 362.505 N*m, A = pi/4 (1.25 in)^2,
+# r = 3.5 in; k = (1470.493/3567.967) = 0.412138; s = A_f/(A_f + k A_r) =
+# 0.390625/(0.390625 + 0.412138) = 0.486601; L_p = p_f A_f / (s 1000 N).
+MIT=tests/cli/data/mit-fsae.yaml
+run_json "size bar MIT" "$T/sbm.json" size $MIT --balance-bar --front-share 0.708146 --target-decel 14.8190m/s^2 \
+	--pedal-force 1000N --standard-sizes 0.8125in,0.9375in,0.75in,0.625in,0.7in,0.875in,1in
+jcheck "MIT bar rear share" "$T/sbm.json" bar_front_share 0.486601 1e-6
+jcheck "MIT pedal ratio" "$T/sbm.json" pedal_ratio 3.27341 5e-6
+jcheck "MIT front line" "$T/sbm.json" pressure_front 8047400 10
+jcheck "MIT rear line" "$T/sbm.json" pressure_rear 3316630 10
+jcheck "MIT k" "$T/sbm.json" rear_pressure_ratio 0.412138 1e-6
+jcheck "MIT rear bore at 0.5" "$T/sbm.json" rear_master_cylinder_diameter 0.0247282 1e-7  # 0.625 in / sqrt(k)
+jcheck "MIT standard bore" "$T/sbm.json" standard_master_cylinder_diameter 0.0254 1e-12
+jcheck "MIT standard setting" "$T/sbm.json" standard_bar_front_share 0.486601 1e-6
+# the bar setting at the installed share is the file's own (round trip)
+x=$($JGET "$T/pb.json" installed_front_share)
+run_json "size bar round trip" "$T/sbr.json" size $PB --balance-bar --front-share "$x"
+jcheck "size bar round trip" "$T/sbr.json" bar_front_share 0.55 1e-9
+# at --bar-share 0.55 the rear bore that gives the file's share is the file's 16 mm
+run_json "size bar bore" "$T/sbb.json" size $PB --balance-bar --front-share "$x" --bar-share 0.55
+jcheck "size bar bore" "$T/sbb.json" rear_master_cylinder_diameter 0.016 1e-9
+# PoliTo: the ideal point at 110 km/h on mu 1.4 (24.7565 m/s^2) needs 0.586565,
+# as bias --match-* says
+run_json "size bar ideal at speed" "$T/sbi.json" size $PF --balance-bar --ideal-at 24.756459m/s^2 --speed 110km/h
+jcheck "size bar ideal at speed" "$T/sbi.json" bar_front_share 0.586565 1e-6
+expect_usage "size bar needs a bar" "balance_bar" size vehicles/gillespie-car.yaml --balance-bar --front-share 0.6
+expect_usage "size bar options" "go with --balance-bar" size $PB --front-share 0.6 --bar-share 0.5
+expect_usage "size bar pedal pair" "go together" size $PB --balance-bar --front-share 0.6 --pedal-force 300N
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
