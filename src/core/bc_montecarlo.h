@@ -22,7 +22,10 @@ enum bc_param_id {
 	BC_P_PUSHOUT, BC_P_SHOE_E, BC_P_SHOE_M, BC_P_SHOE_N, BC_P_SHOE_MU,
 	BC_P_KNEE, BC_P_SLOPE, BC_P_WET_ROAD, BC_P_CUT_IN,
 	BC_P_LOAD_TRANSFER, /* a two-axle group's C: index its leading axle (c = +C, -C) */
-	BC_P_UNIT_CG        /* a combination's unit CG height: index load * BC_MAX_UNITS + unit */
+	BC_P_UNIT_CG,       /* a combination's unit CG height: index load * BC_MAX_UNITS + unit */
+	/* SPEC 4.17: the balance bar's share and bores, the downforce's split,
+	 * value and the drag height */
+	BC_P_BAR_SHARE, BC_P_BAR_FRONT_MC, BC_P_BAR_REAR_MC, BC_P_AERO_BALANCE, BC_P_DOWNFORCE, BC_P_DRAG_HEIGHT
 };
 enum bc_dist { BC_DIST_NORMAL = 0, BC_DIST_UNIFORM };
 struct bc_tolerance {

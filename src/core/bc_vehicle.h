@@ -236,6 +236,10 @@ struct bc_aero {
 	double cop_m;                       /* centre of pressure behind the first support point */
 	bool has_drag_height;
 	double drag_height_m;               /* else the load's CG height */
+	/* one number's downforce (a tolerance moves it): the key's value and
+	 * K per unit of it (rho A / 2, 1, 1 / speed^2); pair: {front, rear} */
+	double df_value, df_to_k;
+	bool pair;
 };
 
 /* Tyre friction factor against speed (SPEC 4.17): a table linear between

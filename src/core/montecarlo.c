@@ -122,6 +122,12 @@ static double *param_ptr(struct bc_vehicle *v, struct bc_load *loads, double *fr
 	case BC_P_WET_ROAD: return &v->wet_road_valve;
 	case BC_P_LOAD_TRANSFER: return &ax->transfer_c;
 	case BC_P_UNIT_CG: return &loads[i / BC_MAX_UNITS].unit_cg_h_m[i % BC_MAX_UNITS];
+	case BC_P_BAR_SHARE: return &v->hyd.bar.front_share;
+	case BC_P_BAR_FRONT_MC: return &v->hyd.bar.front_mc_m;
+	case BC_P_BAR_REAR_MC: return &v->hyd.bar.rear_mc_m;
+	case BC_P_AERO_BALANCE: return &v->aero.balance;
+	case BC_P_DOWNFORCE: return &v->aero.df_value;
+	case BC_P_DRAG_HEIGHT: return &v->aero.drag_height_m;
 	}
 	return &v->wheelbase_m;
 }
@@ -190,6 +196,7 @@ enum bc_status bc_mc_sample_again(const struct bc_mc_model *m, uint64_t sample, 
 {
 	double fraction[BC_MC_MAX_LOADS];
 	bool loads_moved = false, transfer_moved = false, axle_moved[BC_MAX_AXLES] = { false, false };
+	bool bar_moved = false, aero_moved = false;
 	size_t k, n = m->v->nloads;
 	int i;
 
@@ -213,6 +220,8 @@ enum bc_status bc_mc_sample_again(const struct bc_mc_model *m, uint64_t sample, 
 			transfer_moved = true;
 		}
 		loads_moved |= param_is_load(t->param);
+		bar_moved |= t->param >= BC_P_BAR_SHARE && t->param <= BC_P_BAR_REAR_MC;
+		aero_moved |= t->param == BC_P_AERO_BALANCE || t->param == BC_P_DOWNFORCE;
 		if (param_is_axle(t->param))
 			axle_moved[t->index] = true;
 	}
@@ -237,6 +246,22 @@ enum bc_status bc_mc_sample_again(const struct bc_mc_model *m, uint64_t sample, 
 			if (bc_load_resolve(&loads[k], v->wheelbase_m) != BC_OK)
 				return BC_EINVAL;
 		}
+	if (bar_moved) {
+		/* the bar's rear pressure ratio and equivalent bore again (SPEC 4.17) */
+		struct bc_hydraulics *h = &v->hyd;
+		double s = h->bar.front_share, af = bc_piston_area(1, h->bar.front_mc_m);
+		double ar = bc_piston_area(1, h->bar.rear_mc_m);
+
+		h->bar.k = (1 - s) * af / (s * ar);
+		h->mc_diameter_m = h->bar.front_mc_m / sqrt(s);
+	}
+	if (aero_moved) {
+		/* one number's downforce split by its balance again */
+		double kk = v->aero.df_value * v->aero.df_to_k;
+
+		v->aero.lift_k[0] = v->aero.balance * kk;
+		v->aero.lift_k[1] = kk - v->aero.lift_k[0];
+	}
 	if (transfer_moved && bc_is_combination(v))
 		bc_units_transfer(v);
 	else if (transfer_moved)

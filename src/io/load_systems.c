@@ -279,7 +279,7 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 	static const char *const forms[] = { "downforce_coefficient", "downforce_factor", "downforce" };
 	static const char *const fkeys[] = { "force", "speed" };
 	const struct bc_ynode *f = NULL, *bal = bc_ytree_get(n, "balance"), *cop = bc_ytree_get(n, "centre_of_pressure");
-	double k[BC_MAX_AXLES], area = 0;
+	double k[BC_MAX_AXLES], area = 0, value = 0, to_k = 1;
 	bool pair, present;
 	int i, which = -1;
 
@@ -310,11 +310,14 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 		if (bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
 		    bc_ld_get_pair(n, forms[0], BC_DIM_NONE, R_ANY, k, &present, e))
 			return -1;
-		k[0] *= 0.5 * rho * area;
-		k[1] *= 0.5 * rho * area;
+		value = k[0];
+		to_k = 0.5 * rho * area;
+		k[0] *= to_k;
+		k[1] *= to_k;
 	} else if (which == 1) {
 		if (bc_ld_get_pair(n, forms[1], BC_DIM_DRAG, R_ANY, k, &present, e))
 			return -1;
+		value = k[0];
 	} else {
 		double force, speed;
 
@@ -323,6 +326,8 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 		    bc_ld_get_qty(f, "aero.downforce", "speed", BC_DIM_SPEED, 0, R_POS, true, 0, &speed, e))
 			return -1;
 		k[0] = k[1] = force / (speed * speed);
+		value = force;
+		to_k = 1 / (speed * speed);
 	}
 	pair = which != 2 && f->type == BC_Y_MAP;
 	if (pair) {
@@ -334,6 +339,7 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 		}
 		v->aero.lift_k[0] = k[0];
 		v->aero.lift_k[1] = k[1];
+		v->aero.pair = true;
 		v->aero.balance = fabs(k[0] + k[1]) > 0 ? k[0] / (k[0] + k[1]) : BC_NAN;
 	} else {
 		if (!bal == !cop) {
@@ -351,6 +357,8 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 		}
 		v->aero.lift_k[0] = v->aero.balance * k[0];
 		v->aero.lift_k[1] = k[0] - v->aero.lift_k[0];
+		v->aero.df_value = value;
+		v->aero.df_to_k = to_k;
 	}
 	v->aero.downforce = true;
 	return 0;

@@ -46,6 +46,20 @@ static const struct tol_key shoe_keys[] = {
 	{ "friction_arm", BC_P_SHOE_N, &BC_DIM_LENGTH, 0, NONNEG_, 1 },
 	{ "lining_friction", BC_P_SHOE_MU, &BC_DIM_NONE, 0, POS_, 1 },
 };
+/* SPEC 4.17 */
+static const struct tol_key aero_keys[] = {
+	{ "balance", BC_P_AERO_BALANCE, &BC_DIM_NONE, 0, 0, 1, false, false, 1 },
+	{ "drag_height", BC_P_DRAG_HEIGHT, &BC_DIM_LENGTH, 0, NONNEG_, 1 },
+	{ "downforce_coefficient", BC_P_DOWNFORCE, &BC_DIM_NONE, 0, -BC_INF, BC_INF, true, true, 1 },
+	{ "downforce_factor", BC_P_DOWNFORCE, &BC_DIM_DRAG, 0, -BC_INF, BC_INF, true, true, 1 },
+};
+static const struct tol_key downforce_force_key = { "force", BC_P_DOWNFORCE, &BC_DIM_FORCE, 0, -BC_INF, BC_INF,
+						    true, true, 1 };
+static const struct tol_key bar_keys[] = {
+	{ "front_share", BC_P_BAR_SHARE, &BC_DIM_NONE, 0, 0, 1, true, true, 1 },
+	{ "front_master_cylinder_diameter", BC_P_BAR_FRONT_MC, &BC_DIM_LENGTH, 0, POS_, 1 },
+	{ "rear_master_cylinder_diameter", BC_P_BAR_REAR_MC, &BC_DIM_LENGTH, 0, POS_, 1 },
+};
 static const struct tol_key valve_keys[] = {
 	{ "knee", BC_P_KNEE, &BC_DIM_PRESSURE, 0, NONNEG_, 1 },
 	{ "slope", BC_P_SLOPE, &BC_DIM_NONE, 0, 0, 1, false, false, 1 },
@@ -57,7 +71,9 @@ const char bc_tolerance_paths[] =
 	"loads.NAME.{mass|weight|front|front_fraction|cg_height}, "
 	"brakes.AXLE.{gain|pad_friction|piston_diameter|effective_radius|brake_factor|pushout_pressure}, "
 	"brakes.AXLE.shoes.{actuation_arm|normal_arm|friction_arm|lining_friction}, "
-	"proportioning.{knee|slope|cut_in}; in the axles form axles.NAME.brakes.{...} and "
+	"proportioning.{knee|slope|cut_in}, aero.{balance|drag_height|downforce_coefficient|downforce_factor}, "
+	"aero.downforce.force, hydraulics.balance_bar.{front_share|front_master_cylinder_diameter|"
+	"rear_master_cylinder_diameter}; in the axles form axles.NAME.brakes.{...} and "
 	"axles.NAME.brakes.shoes.{...} as brakes.AXLE, axles.NAME.tire_radius, groups.NAME.load_transfer; in a "
 	"combination the same under units.UNIT. and loads.NAME.UNIT.cg_height";
 static const struct tol_key transfer_key = { "load_transfer", BC_P_LOAD_TRANSFER, &BC_DIM_NONE, 0, -1, 1, true, true, 1 };
@@ -171,6 +187,13 @@ static int resolve_path(const struct bc_vehicle_doc *d, const char *path, const 
 		*index = strcmp(part[1], "front") == 0 ? BC_FRONT : BC_REAR;
 	} else if (np == 2 && strcmp(part[0], "proportioning") == 0)
 		*key = find_key(valve_keys, N(valve_keys), part[1]);
+	else if (np == 2 && strcmp(part[0], "aero") == 0)
+		*key = find_key(aero_keys, N(aero_keys), part[1]);
+	else if (np == 3 && strcmp(part[0], "aero") == 0 && strcmp(part[1], "downforce") == 0 &&
+		 strcmp(part[2], "force") == 0)
+		*key = &downforce_force_key;
+	else if (np == 3 && strcmp(part[0], "hydraulics") == 0 && strcmp(part[1], "balance_bar") == 0)
+		*key = find_key(bar_keys, N(bar_keys), part[2]);
 	else if (np == 3 && strcmp(part[0], "loads") == 0) {
 		long li = bc_vehicle_find_load(&d->v, part[1]);
 
@@ -238,6 +261,11 @@ static int resolve_path(const struct bc_vehicle_doc *d, const char *path, const 
 	if (n && np == 1 && (*key)->param == BC_P_TIRE_RADIUS && n->type == BC_Y_MAP) {
 		bc_err_at(e, pos, "tolerance path '%.60s': tire_radius is given per axle; use tire_radius.front or .rear",
 			  path);
+		return -1;
+	}
+	if (n && n->type != BC_Y_SCALAR && (*key)->param == BC_P_DOWNFORCE) {
+		bc_err_at(e, pos, "tolerance path '%.60s': a {front, rear} downforce takes no tolerance (give one "
+			  "number and its balance)", path);
 		return -1;
 	}
 	if (n && n->type != BC_Y_SCALAR && (*key)->param == BC_P_KNEE) {

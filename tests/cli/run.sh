@@ -1937,5 +1937,22 @@ jcheck "size bar ideal at speed" "$T/sbi.json" bar_front_share 0.586565 1e-6
 expect_usage "size bar needs a bar" "balance_bar" size vehicles/gillespie-car.yaml --balance-bar --front-share 0.6
 expect_usage "size bar options" "go with --balance-bar" size $PB --front-share 0.6 --bar-share 0.5
 expect_usage "size bar pedal pair" "go together" size $PB --balance-bar --front-share 0.6 --pedal-force 300N
+# ---- SPEC 4.17: the Monte Carlo at a speed, the new tolerance paths ----
+# a zero spread on each new path gives the nominal back exactly; a spread on
+# the bar moves the rear-first probability across 0 and 1 around the point
+ONE='aero={drag_factor: 0.6496 kg/m, downforce_factor: 1.856 kg/m, balance: 0.47, drag_height: 0.3 m}'
+for tp in hydraulics.balance_bar.front_share hydraulics.balance_bar.rear_master_cylinder_diameter aero.balance \
+	aero.downforce_factor aero.drag_height; do
+	run_json "mc speed $tp" "$T/mcs.json" efficiency $PF --vs-mu --speed 110km/h --mu-max 1.4 --mu-step 0.7 \
+		--set "$ONE" --monte-carlo 200 --tolerance "$tp=sigma:0"
+	jcheck "mc speed $tp nominal" "$T/mcs.json" rows.1.efficiency_mean "$($JGET "$T/mcs.json" rows.1.efficiency)" 1e-12
+done
+run_json "mc speed bar" "$T/mcb.json" efficiency $PF --vs-mu --speed 110km/h --mu-max 1.4 --mu-step 0.7 \
+	--monte-carlo 4000 --tolerance hydraulics.balance_bar.front_share=sigma:0.03
+awk -v p="$($JGET "$T/mcb.json" rows.1.p_rear_first)" 'BEGIN { exit !(p > 0.5 && p < 1) }' && ok ||
+	bad "mc speed bar: P(rear first) at 110 km/h, mu 1.4"
+expect_usage "mc pair downforce" "takes no tolerance" efficiency $PF --vs-mu --monte-carlo 10 \
+	--tolerance aero.downforce_coefficient=sigma:0.1
+expect_usage "mc balance absent" "no such key" efficiency $PF --vs-mu --monte-carlo 10 --tolerance aero.balance=sigma:0.05
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
