@@ -178,11 +178,23 @@ static double axle_torque(const struct sim *s, int i, double p, double t)
 /* Vertical axle loads from the tyre forces of the last accepted step
  * (quasi-static transfer, the report's eq 40-41, with the in-group terms of
  * SPEC 4.14), grade included. */
-static void axle_loads(const struct sim *s, double fz[BC_MAX_AXLES])
+static void axle_loads(const struct sim *s, double speed, double fz[BC_MAX_AXLES])
 {
 	const struct bc_vehicle *v = s->v;
-	double x = 0, g[2] = { 0, 0 }, transfer, c = s->grade_cos;
+	double x = 0, g[2] = { 0, 0 }, transfer, c = s->grade_cos, v2 = speed * speed, lift[2];
 	int i;
+
+	/* SPEC 4.17: each support's downforce, and the drag's moment about the
+	 * ground F_D (h - h_D) / L moved onto the first (0 with the drag at the
+	 * CG height, the default) */
+	lift[0] = v->aero.lift_k[0] * v2;
+	lift[1] = v->aero.lift_k[1] * v2;
+	if (v->aero.has_drag_height) {
+		double m = v->drag_c_kg_per_m * v2 * (s->h - v->aero.drag_height_m) / s->L;
+
+		lift[0] += m;
+		lift[1] -= m;
+	}
 
 	for (i = 0; i < s->n; i++) {
 		x += s->fx_prev[i];
@@ -195,6 +207,7 @@ static void axle_loads(const struct sim *s, double fz[BC_MAX_AXLES])
 		const struct bc_axle *a = &v->axle[i];
 		double ws = a->support == 0 ? s->ld->static_n[0] * c + transfer : s->ld->static_n[1] * c - transfer;
 
+		ws += lift[a->support];
 		fz[i] = a->share * ws + a->transfer_c * g[a->support];
 		if (fz[i] < 0)
 			fz[i] = 0;
@@ -214,18 +227,20 @@ struct forces {
 static void eval_forces(const struct sim *s, double t, const double *x, struct forces *f)
 {
 	const struct bc_sim_in *in = s->in;
-	double v = x[S_V] > 0 ? x[S_V] : 0;
+	double v = x[S_V] > 0 ? x[S_V] : 0, fv = bc_friction_speed_factor(s->v, v);
 	int i;
 
 	pressures(s, t, &f->pa, f->p);
-	axle_loads(s, f->fz);
+	axle_loads(s, v, f->fz);
 	for (i = 0; i < s->n; i++) {
 		double w = x[S_W(s, i)];
 		int n = in->tyres[i];
 		double kraw = slip_of(w, s->r[i], v);
 
 		f->kappa[i] = in->relaxation_m > 0 ? x[S_K(s, i)] : kraw;
-		f->fx[i] = n * bc_tyre_force(&in->tyre[i], f->fz[i] / n, f->kappa[i], in->mu);
+		/* the tyre's friction against speed (SPEC 4.17: f_v, not f_N: the
+		 * tyre models carry their own load dependence) */
+		f->fx[i] = n * bc_tyre_force(&in->tyre[i], f->fz[i] / n, f->kappa[i], in->mu * fv);
 		f->tb[i] = axle_torque(s, i, f->p[i], t) * tanh(w / W_EPS);
 		/* (f0 + f2 v^2) N_i r_i (SPEC 4.17; f2 = 0 leaves f0 exactly) */
 		f->troll[i] = (s->v->rolling_resistance + s->v->rolling_f2_s2pm2 * v * v) * f->fz[i] * s->r[i] *

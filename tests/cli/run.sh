@@ -1954,5 +1954,29 @@ awk -v p="$($JGET "$T/mcb.json" rows.1.p_rear_first)" 'BEGIN { exit !(p > 0.5 &&
 expect_usage "mc pair downforce" "takes no tolerance" efficiency $PF --vs-mu --monte-carlo 10 \
 	--tolerance aero.downforce_coefficient=sigma:0.1
 expect_usage "mc balance absent" "no such key" efficiency $PF --vs-mu --monte-carlo 10 --tolerance aero.balance=sigma:0.05
+# ---- SPEC 4.17: simulate with downforce, drag height and friction against speed ----
+# at t = 0 the axle loads carry the downforce: 1268.0 + 814.43 and 1428.9 + 918.40 N
+run_json "sim downforce" "$T/sdf.json" simulate $PF --speed 110km/h --pressure step:1MPa@0 --t-end 0.01
+jcheck "sim downforce front load" "$T/sdf.json" rows.0.load_front 2082.386 0.01
+jcheck "sim downforce rear load" "$T/sdf.json" rows.0.load_rear 2347.282 0.01
+# zero downforce with the drag through the CG is the run without them (1e-9)
+run_json "sim no downforce" "$T/sn1.json" simulate $PF --speed 110km/h --pressure step:3MPa@0 --set "$PFD"
+run_json "sim neutral downforce" "$T/sn2.json" simulate $PF --speed 110km/h --pressure step:3MPa@0 \
+	--set 'aero={drag_factor: 0.6496 kg/m, downforce_factor: 0 kg/m, balance: 0.4, drag_height: 0.245 m}' \
+	--set 'friction={speed: {table: [[0 km/h, 1]]}}'
+x=$($JGET "$T/sn1.json" summary.distance)
+jcheck "sim neutral downforce" "$T/sn2.json" summary.distance "$x" "$(awk -v x="$x" 'BEGIN { print x * 1e-9 }')"
+# the downforce holds the locked tyres harder: a shorter stop
+run_json "sim downforce lock" "$T/sdf2.json" simulate $PF --speed 110km/h --pressure step:3MPa@0
+awk -v a="$($JGET "$T/sn1.json" summary.distance)" -v b="$($JGET "$T/sdf2.json" summary.distance)" 'BEGIN { exit !(b < a) }' &&
+	ok || bad "simulate: downforce does not shorten the locked stop"
+# friction falling with speed lengthens it; the drag above the CG moves load rearwards
+run_json "sim friction speed" "$T/sfs.json" simulate $PF --speed 110km/h --pressure step:3MPa@0 \
+	--set 'friction={speed: {table: [[0 km/h, 1], [200 km/h, 0.8]]}}'
+awk -v a="$($JGET "$T/sdf2.json" summary.distance)" -v b="$($JGET "$T/sfs.json" summary.distance)" 'BEGIN { exit !(b > a) }' &&
+	ok || bad "simulate: friction falling with speed does not lengthen the stop"
+run_json "sim drag height" "$T/sdh.json" simulate $PF --speed 110km/h --pressure step:1MPa@0 --t-end 0.01 \
+	--set aero.drag_height=0.6m
+jcheck "sim drag height front" "$T/sdh.json" rows.0.load_front "$(awk 'BEGIN { printf "%.9g", 2082.386183475 - 606.4938271605 * (0.6 - 0.245) / 1.525 }')" 0.01
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
