@@ -161,6 +161,12 @@ double bc_cli_step_value(long i, double step);
 int bc_cli_load_at_speed(struct bc_cli *c, const struct bc_load *ld, double speed_mps, struct bc_load *out,
 			 struct bc_speed_terms *t);
 void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_speed_terms *t, bool table);
+/* --gear N: a whole number in 1..BC_MAX_GEARS; the vehicle's driveline has
+ * that gear; the driveline's force alone does not lock a driven axle on mu
+ * at v_hi or just above v_lo (SPEC 4.17). 0, or -1 with c->e set. */
+int bc_cli_gear_opt(struct bc_cli *c, const char *opt, const char *arg, int *gear);
+int bc_cli_gear_check(struct bc_cli *c, int gear);
+int bc_cli_gear_locks(struct bc_cli *c, int gear, double mu, double v_hi, double v_lo);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
 
 /* Subcommands. */

@@ -6,7 +6,7 @@
 
 #include "cli.h"
 
-enum { O_MU = 1, O_SPEED, O_SPEED_MAX, O_SPEED_STEP, O_MATCH_SPEED, O_MATCH_MU };
+enum { O_MU = 1, O_SPEED, O_SPEED_MAX, O_SPEED_STEP, O_MATCH_SPEED, O_MATCH_MU, O_GEAR };
 
 #define BIAS_MAX_MU 32
 #define BIAS_MAX_ROWS 100000
@@ -18,6 +18,7 @@ static const struct bc_optdef bias_opts[] = {
 	{ "speed-step", 1, O_SPEED_STEP },
 	{ "match-speed", 1, O_MATCH_SPEED },
 	{ "match-mu", 1, O_MATCH_MU },
+	{ "gear", 1, O_GEAR },
 };
 
 const struct bc_optset bc_bias_optset = BC_OPTSET(bias_opts);
@@ -27,6 +28,7 @@ struct bias_args {
 	double mu[BIAS_MAX_MU];
 	size_t nmu;
 	double speed_mps, speed_max_mps, speed_step_mps, match_speed_mps, match_mu;
+	int gear;
 };
 
 static int parse_mu(struct bc_cli *c, const char *arg, struct bias_args *a)
@@ -66,6 +68,7 @@ static int bias_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	case O_SPEED_STEP: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_step_mps);
 	case O_MATCH_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->match_speed_mps);
 	case O_MATCH_MU: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->match_mu);
+	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
 	default: return 0;
 	}
 }
@@ -79,14 +82,25 @@ struct bias_point {
 	struct bc_mu_point mp;
 	bool ideal_ok, lock_ok;
 	double z, decel, bar_share;
+	double drive[BC_MAX_AXLES];  /* the driveline's force on each axle (--gear) */
 };
 
-static int bias_at(struct bc_cli *c, double speed, double mu, struct bias_point *p)
+static int bias_at(struct bc_cli *c, double speed, double mu, int gear, struct bias_point *p)
 {
-	const struct bc_vehicle *v = &c->vdoc.v;
+	struct bc_vehicle vg = c->vdoc.v;
+	const struct bc_vehicle *v = &vg;
 	struct bc_load ldv;
-	double w, x;
+	double w, x, brake[BC_MAX_AXLES];
+	int j;
 
+	if (gear > 0) {
+		/* the tyre forces X_i are the brakes' and the driveline's */
+		bc_driveline_forces(&vg, gear, speed, vg.drive_n);
+		if (bc_cli_gear_locks(c, gear, mu, speed, speed))
+			return -1;
+	}
+	for (j = 0; j < v->naxles; j++)
+		p->drive[j] = vg.drive_n[j];
 	if (bc_cli_load_at_speed(c, c->load, speed, &ldv, &p->t))
 		return -1;
 	w = bc_load_weight(&ldv);
@@ -96,9 +110,32 @@ static int bias_at(struct bc_cli *c, double speed, double mu, struct bias_point 
 	p->ideal_ok = bc_ideal_at(v, &ldv, p->z, &p->ip) == BC_OK;
 	p->lock_ok = bc_efficiency_at_mu(v, &ldv, mu * p->t.friction_factor, &p->mp) == BC_OK;
 	p->bar_share = BC_NAN;
+	for (j = 0; j < v->naxles; j++)
+		brake[j] = p->ideal_ok ? p->ip.axle_force_n[j] - p->drive[j] : BC_NAN;
 	if (p->ideal_ok && v->hyd.bar.present)
-		bc_bar_share_for_forces(v, p->ip.axle_force_n, &p->bar_share);
+		bc_bar_share_for_forces(v, brake, &p->bar_share);
 	return 0;
+}
+
+/* The ideal point's front share of the brake forces: the tyre forces' less
+ * the driveline's (the same without --gear). */
+static double brake_front_share(const struct bc_vehicle *v, const struct bias_point *p)
+{
+	double f = 0, x = 0;
+	int j;
+
+	for (j = 0; j < v->naxles && !(fabs(p->drive[j]) > 0); j++)
+		;
+	if (j == v->naxles)
+		return p->ip.front_share;
+	for (j = 0; j < v->naxles; j++) {
+		double b = p->ip.axle_force_n[j] - p->drive[j];
+
+		x += b;
+		if (bc_axle_side(v, j) == BC_FRONT)
+			f += b;
+	}
+	return f / x;
 }
 
 static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, double mu, const struct bias_point *p)
@@ -115,7 +152,7 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 
 	bc_out_num(d, row, "speed", "speed", BC_Q_SPEED, 1, speed);
 	bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, mu);
-	bc_out_num(d, row, "ideal_front_share", "ideal front", BC_Q_NONE, 4, ok ? p->ip.front_share : BC_NAN);
+	bc_out_num(d, row, "ideal_front_share", "ideal front", BC_Q_NONE, 4, ok ? brake_front_share(v, p) : BC_NAN);
 	bc_out_num(d, row, "z", "z", BC_Q_Z, 4, ok ? p->z : BC_NAN);
 	bc_out_num(d, row, "deceleration", "decel", BC_Q_ACCEL, 3, ok ? p->decel : BC_NAN);
 	bc_out_num(d, row, "downforce", "F_L", BC_Q_FORCE, 1, p->t.lift_total_n);
@@ -136,9 +173,9 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 	bc_out_bool(d, row, "rear_liftoff", "lift-off", !ok || (p->lock_ok && p->mp.rear_liftoff));
 	for (j = 0; j < v->naxles; j++) {
 		load[j] = ok ? p->ip.axle_load_n[j] : BC_NAN;
-		force[j] = ok ? p->ip.axle_force_n[j] : BC_NAN;
+		force[j] = ok ? p->ip.axle_force_n[j] - p->drive[j] : BC_NAN; /* the brake's */
 		fr[j] = ok && p->ip.axle_load_n[j] > 0 ? p->ip.axle_force_n[j] / p->ip.axle_load_n[j] : BC_NAN;
-		dl[j] = 0; /* no driveline: the clutch is open */
+		dl[j] = p->drive[j]; /* 0: the clutch open */
 	}
 	bc_cli_axle_table(c, row, keys, q, 5, vals);
 }
@@ -194,7 +231,13 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 		}
 	}
 	bc_out_str(d, &d->root, "load", "Load", c->load->name);
-	bc_out_str(d, &d->root, "gear", "Gear", NULL);
+	if (BC_SEEN(&a, O_GEAR)) {
+		if (bc_cli_gear_check(c, a.gear))
+			return BC_EXIT_USAGE;
+		bc_out_num(d, &d->root, "gear", "Gear", BC_Q_COUNT, 0, a.gear);
+	} else {
+		bc_out_str(d, &d->root, "gear", "Gear", NULL);
+	}
 	bc_out_num(d, &d->root, "installed_front_share", "Installed front share (low pressure)", BC_Q_NONE, 4,
 		   bc_installed_share_low(v));
 	if (v->hyd.bar.present)
@@ -207,7 +250,7 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 			double sp = BC_SEEN(&a, O_SPEED) ? a.speed_mps : bc_cli_step_value(i, a.speed_step_mps);
 			struct bias_point p;
 
-			if (bias_at(c, sp, a.mu[k], &p))
+			if (bias_at(c, sp, a.mu[k], a.gear, &p))
 				return BC_EXIT_USAGE;
 			bias_row(c, arr, sp, a.mu[k], &p);
 		}
@@ -216,13 +259,13 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 		struct bc_onode *m = bc_out_obj(d, &d->root, "match", "Bar setting that meets the ideal point");
 		double s;
 
-		if (bias_at(c, a.match_speed_mps, a.match_mu, &p))
+		if (bias_at(c, a.match_speed_mps, a.match_mu, a.gear, &p))
 			return BC_EXIT_USAGE;
 		s = p.bar_share;
 		bc_out_num(d, m, "speed", "speed", BC_Q_SPEED, 1, a.match_speed_mps);
 		bc_out_num(d, m, "mu", "mu", BC_Q_NONE, 3, a.match_mu);
 		bc_out_num(d, m, "ideal_front_share", "ideal front share", BC_Q_NONE, 4,
-			   p.ideal_ok ? p.ip.front_share : BC_NAN);
+			   p.ideal_ok ? brake_front_share(v, &p) : BC_NAN);
 		bc_out_num(d, m, "bar_front_share", "bar front share s", BC_Q_NONE, 4, s);
 		bc_out_num(d, m, "bar_ratio", "s/(1 - s)", BC_Q_NONE, 4, s / (1 - s));
 		if (isfinite(s))

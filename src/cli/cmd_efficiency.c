@@ -4,13 +4,13 @@
 #include "cli.h"
 #include "mc.h"
 
-enum { O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU, O_SPEED };
+enum { O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU, O_SPEED, O_GEAR };
 
 static const struct bc_optdef eff_opts[] = {
 	{ "pressure-max", 1, O_PMAX }, { "pressure-step", 1, O_PSTEP }, { "vs-mu", 0, O_VS_MU },
 	{ "mu-max", 1, O_MUMAX },      { "mu-step", 1, O_MUSTEP },      { "wet-road", 0, O_WET },
 	{ "lockup-risk", 0, O_RISK },  { "demand", 1, O_DEMAND },       { "road-mu", 1, O_ROADMU },
-	{ "speed", 1, O_SPEED },
+	{ "speed", 1, O_SPEED },       { "gear", 1, O_GEAR },
 	BC_MC_OPTDEFS,
 };
 
@@ -32,6 +32,8 @@ struct eff_args {
 	struct bc_speed_terms terms;
 	bool at_speed;
 	double fv;            /* the friction factor at that speed (at rest: f_v(0), 1 without one) */
+	int gear;             /* --gear N with --vs-mu (SPEC 4.17) */
+	struct bc_vehicle vg; /* the vehicle with that gear engaged at the speed */
 	const char *demand, *road_mu;
 };
 
@@ -50,6 +52,7 @@ static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	case O_MUMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_max);
 	case O_MUSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_step);
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
+	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
 	default: return 0;
 	}
 }
@@ -131,7 +134,7 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 
 static int vs_mu(struct bc_cli *c, struct eff_args *a)
 {
-	const struct bc_vehicle *v = &c->vdoc.v;
+	const struct bc_vehicle *v = a->gear > 0 ? &a->vg : &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *arr;
 	long n, i;
@@ -155,6 +158,8 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 		enum bc_status st = bc_efficiency_at_mu(v, a->ld, mu * a->fv, &p);
 
 		p.mu = mu;
+		if (a->gear > 0 && bc_cli_gear_locks(c, a->gear, mu, a->speed_mps, a->speed_mps))
+			return BC_EXIT_USAGE;
 
 		row = bc_out_row(d, arr);
 		bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, p.mu);
@@ -619,6 +624,16 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 		a.ld = &a.ld_speed;
 		a.at_speed = true;
 		a.fv = a.terms.friction_factor;
+	}
+	if (BC_SEEN(&a, O_GEAR)) {
+		if (!BC_SEEN(&a, O_VS_MU) || (a.mc.seen & (1u << (BC_O_MC & 31)))) {
+			bc_err_set(&c->e, "--gear goes with --vs-mu (not with --monte-carlo)");
+			return BC_EXIT_USAGE;
+		}
+		if (bc_cli_gear_check(c, a.gear))
+			return BC_EXIT_USAGE;
+		a.vg = c->vdoc.v;
+		bc_driveline_forces(&a.vg, a.gear, a.speed_mps, a.vg.drive_n);
 	}
 	if (BC_SEEN(&a, O_RISK))
 		return lockup_risk(c, &a);

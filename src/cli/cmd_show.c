@@ -108,6 +108,33 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 		bc_out_num(d, ao, "drag_height", "drag height h_D (- : the CG height)", BC_Q_LENGTH, 3,
 			   v->aero.has_drag_height ? v->aero.drag_height_m : BC_NAN);
 	}
+	if (v->driveline.present) {
+		/* SPEC 4.17's driveline and the wheel torque in each gear */
+		const struct bc_driveline *dl = &v->driveline;
+		struct bc_onode *dv = bc_out_obj(d, r, "driveline", "Driveline (engine braking with --gear N)");
+		struct bc_onode *tab = bc_out_arr(d, dv, "driven", "driven axles");
+		int j, k;
+
+		for (j = 0; j < v->naxles; j++)
+			if (dl->split[j] > 0) {
+				struct bc_onode *dr = bc_out_row(d, tab);
+
+				bc_out_str(d, dr, "name", "axle", v->axle[j].name);
+				bc_out_num(d, dr, "torque_split", "torque split", BC_Q_NONE, 4, dl->split[j]);
+			}
+		bc_out_num(d, dv, "engine_braking", "engine braking torque", BC_Q_TORQUE, 2, dl->engine_braking_nm);
+		bc_out_num(d, dv, "final_drive", "final drive", BC_Q_NONE, 4, dl->final_drive);
+		bc_out_num(d, dv, "efficiency", "efficiency", BC_Q_NONE, 4, dl->efficiency);
+		bc_out_num(d, dv, "declutch_speed", "declutch speed", BC_Q_SPEED, 1, dl->declutch_mps);
+		tab = bc_out_arr(d, dv, "gears", "gears");
+		for (k = 0; k < dl->ngears; k++) {
+			struct bc_onode *dr = bc_out_row(d, tab);
+
+			bc_out_num(d, dr, "gear", "gear", BC_Q_COUNT, 0, k + 1);
+			bc_out_num(d, dr, "ratio", "ratio", BC_Q_NONE, 4, dl->gear_ratio[k]);
+			bc_out_num(d, dr, "wheel_torque", "wheel torque", BC_Q_TORQUE, 1, bc_driveline_wheel_torque(v, k + 1));
+		}
+	}
 	if (v->friction.nspeed > 0 || v->friction.has_slope) {
 		struct bc_onode *fo = bc_out_obj(d, r, "friction", "Tyre friction factor against speed");
 

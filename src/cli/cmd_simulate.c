@@ -9,7 +9,7 @@
 
 enum {
 	O_SPEED = 1, O_PEDAL, O_PRESSURE, O_MU, O_ABS, O_EBD, O_RELAX, O_DT, O_TEND, O_FINAL, O_EVERY, O_GRADE,
-	O_WET, O_CIRCUIT, O_PEDAL_LIMIT
+	O_WET, O_CIRCUIT, O_PEDAL_LIMIT, O_GEAR
 };
 
 static const struct bc_optdef sim_opts[] = {
@@ -18,6 +18,7 @@ static const struct bc_optdef sim_opts[] = {
 	{ "relaxation-length", 1, O_RELAX }, { "dt", 1, O_DT }, { "t-end", 1, O_TEND },
 	{ "final-speed", 1, O_FINAL }, { "every", 1, O_EVERY }, { "grade", 1, O_GRADE },
 	{ "wet-road", 0, O_WET }, { "circuit-failure", 1, O_CIRCUIT }, { "pedal-force-limit", 1, O_PEDAL_LIMIT },
+	{ "gear", 1, O_GEAR },
 };
 
 const struct bc_optset bc_simulate_optset = BC_OPTSET(sim_opts);
@@ -28,6 +29,7 @@ const struct bc_optset bc_simulate_optset = BC_OPTSET(sim_opts);
 struct sim_args {
 	unsigned seen;
 	double speed, mu, relax, dt, t_end, v_final, every, grade, pedal_limit;
+	int gear;
 	const char *input;
 	const char *failed;  /* --circuit-failure's circuit or axle */
 };
@@ -50,6 +52,7 @@ static int sim_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	case O_EVERY: return bc_cli_qty(c, opt, arg, BC_DIM_TIME, 0, &a->every);
 	case O_GRADE: return bc_cli_qty(c, opt, arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
 	case O_PEDAL_LIMIT: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_limit);
+	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
 	case O_CIRCUIT: a->failed = arg; return 0;
 	default: return 0;
 	}
@@ -323,6 +326,11 @@ int cmd_simulate(struct bc_cli *c, int argc, char **argv)
 					  &in.p_max, &by))
 			return BC_EXIT_USAGE;
 	}
+	if (BC_SEEN(&a, O_GEAR)) {
+		if (bc_cli_gear_check(c, a.gear))
+			return BC_EXIT_USAGE;
+		in.gear = a.gear;
+	}
 	if (a.failed && bc_cli_failure(c, "--circuit-failure", a.failed, &in.failure))
 		return BC_EXIT_USAGE;
 	in.v = &c->vdoc.v;
@@ -424,6 +432,10 @@ int cmd_simulate(struct bc_cli *c, int argc, char **argv)
 	bc_out_num(d, s, "energy_aero", "Energy into drag", BC_Q_ENERGY, 1, o.energy_aero);
 	bc_out_num(d, s, "energy_rolling", "Energy into rolling resistance", BC_Q_ENERGY, 1, o.energy_rolling);
 	bc_out_num(d, s, "energy_grade", "Energy into the grade", BC_Q_ENERGY, 1, o.energy_grade);
+	if (in.gear > 0) {
+		bc_out_num(d, s, "gear", "Gear", BC_Q_COUNT, 0, in.gear);
+		bc_out_num(d, s, "energy_driveline", "Energy into the driveline", BC_Q_ENERGY, 1, o.energy_driveline);
+	}
 	bc_out_num(d, s, "substeps", "Integrator sub-steps", BC_Q_COUNT, 0, (double)o.substeps);
 	/* SPEC 4.13: shown in tables only where the vehicle or the options use them */
 	bc_out_bool(d, s, "pressure_limited", "Application pressure capped at the limit", o.pressure_limited);

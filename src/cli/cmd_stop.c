@@ -5,7 +5,7 @@
 
 enum {
 	O_SPEED = 1, O_FINAL, O_DECEL, O_FORCE, O_PRESSURE, O_PEDAL, O_MU, O_GRADE, O_NO_AERO,
-	O_NO_ROLLING, O_CLEARANCE, O_RISE, O_EMERGENCY, O_CIRCUIT, O_WET, O_PEDAL_LIMIT, O_OVER_LIMIT
+	O_NO_ROLLING, O_CLEARANCE, O_RISE, O_EMERGENCY, O_CIRCUIT, O_WET, O_PEDAL_LIMIT, O_OVER_LIMIT, O_GEAR
 };
 
 static const struct bc_optdef stop_opts[] = {
@@ -15,7 +15,7 @@ static const struct bc_optdef stop_opts[] = {
 	{ "no-rolling", 0, O_NO_ROLLING }, { "clearance-time", 1, O_CLEARANCE },
 	{ "rise-time", 1, O_RISE },    { "emergency", 0, O_EMERGENCY }, { "circuit-failure", 1, O_CIRCUIT },
 	{ "wet-road", 0, O_WET },      { "pedal-force-limit", 1, O_PEDAL_LIMIT },
-	{ "allow-over-limit", 0, O_OVER_LIMIT },
+	{ "allow-over-limit", 0, O_OVER_LIMIT }, { "gear", 1, O_GEAR },
 };
 
 const struct bc_optset bc_stop_optset = BC_OPTSET(stop_opts);
@@ -30,6 +30,7 @@ struct stop_args {
 	const char *failed;         /* --circuit-failure's circuit or axle */
 	char state_name[64];
 	bool surface_at_speed;      /* --mu follows the lock limit at each speed (SPEC 4.17) */
+	int gear;                   /* --gear N (0: the clutch open) */
 };
 
 /* SPEC 4.17 in use: the stop gains its force and energy terms. */
@@ -77,6 +78,7 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	case O_CLEARANCE: return bc_cli_qty(c, opt, arg, BC_DIM_TIME, 0, &a->clearance);
 	case O_RISE: return bc_cli_qty(c, opt, arg, BC_DIM_TIME, 0, &a->rise);
 	case O_PEDAL_LIMIT: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_limit);
+	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
 	case O_EMERGENCY:
 	case O_CIRCUIT:
 		if (a->state != BC_STATE_SERVICE) {
@@ -151,6 +153,7 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 	int j;
 	struct bc_mu_point mp;
 	struct bc_application app;
+	struct bc_vehicle vg; /* with the driveline engaged at the initial speed (--mu --gear) */
 
 	*limiting = NULL;
 	switch (a->mode) {
@@ -200,6 +203,12 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 				return -1;
 			ld = &ldv;
 			mu *= t.friction_factor;
+			if (a->gear > 0) {
+				/* the driven axles' brakes get the limit less the driveline's force */
+				vg = *v;
+				bc_driveline_forces(&vg, a->gear, a->speed, vg.drive_n);
+				v = &vg;
+			}
 		}
 		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK ||
 		    bc_unlocked_application(v, ld, mu, a->p_max, a->p_max_by, &app) != BC_OK) {
@@ -214,6 +223,15 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 				f[j] = app.force_n[j];
 				*fb += f[j];
 			}
+		} else if (a->surface_at_speed) {
+			/* the brakes' own forces at the lock (the driveline's apart) */
+			pa = app.pa;
+			*fb = 0;
+			for (j = 0; j < v->naxles; j++) {
+				f[j] = app.force_n[j];
+				*fb += f[j];
+			}
+			*limiting = mp.rear_liftoff ? "rear (lift-off)" : v->axle[mp.limiting].name;
 		} else {
 			*fb = mp.z_max * bc_load_weight(ld);
 			if (bc_pressure_for_force(v, *fb, &pa) == BC_OK)
@@ -469,8 +487,21 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	}
 	/* SPEC 4.17: on a surface the brake force follows the lock limit at
 	 * each speed where downforce, a drag height or the friction moves it */
+	if (BC_SEEN(&a, O_GEAR)) {
+		if (bc_cli_gear_check(c, a.gear))
+			return BC_EXIT_USAGE;
+		if (a.state != BC_STATE_SERVICE) {
+			bc_err_set(&c->e, "--gear goes with the service brakes (not --emergency or --circuit-failure)");
+			return BC_EXIT_USAGE;
+		}
+		in.gear = a.gear;
+	}
 	a.surface_at_speed = a.mode == O_MU && a.state == BC_STATE_SERVICE &&
-			     ((in.aero && bc_aero_moves_loads(v)) || v->friction.nspeed > 0 || v->friction.has_slope);
+			     ((in.aero && bc_aero_moves_loads(v)) || v->friction.nspeed > 0 || v->friction.has_slope ||
+			      a.gear > 0);
+	if (a.surface_at_speed && a.gear > 0 &&
+	    bc_cli_gear_locks(c, a.gear, a.value, a.speed, fmax(a.final_speed, v->driveline.declutch_mps)))
+		return BC_EXIT_USAGE;
 	if (a.surface_at_speed && !in.aero) {
 		/* --no-aero: the friction alone moves the limit */
 		vna = *v;
@@ -596,7 +627,22 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 			   o.potential_energy_j);
 		bc_out_str(d, r, "integration", "Full-force phase", o.quadrature ? "quadrature in speed" : "closed form");
 	}
+	if (a.gear > 0) {
+		bc_out_num(d, r, "gear", "Gear", BC_Q_COUNT, 0, a.gear);
+		bc_out_num(d, r, "driveline_force", "Driveline force at the tyres (engaged)", BC_Q_FORCE, 1,
+			   o.driveline_force_n);
+		bc_out_num(d, r, "driveline_energy", "Energy taken by the driveline", BC_Q_ENERGY, 1, o.driveline_energy_j);
+	}
 	put_applied(c, &a, &ap);
+	if (a.gear > 0) {
+		/* each axle's driveline force beside its brake force (JSON) */
+		struct bc_onode *ar = bc_cli_rows(c, "axles");
+		double fe[BC_MAX_AXLES];
+
+		bc_driveline_forces(v, a.gear, BC_INF, fe);
+		for (i = 0; ar && i < v->naxles; i++, ar = ar->next)
+			bc_out_num(d, ar, "driveline_force", "driveline force", BC_Q_FORCE, 1, fe[i]);
+	}
 	if (bc_is_combination(v)) {
 		/* SPEC 4.15: the couplings at the brake-only deceleration; on a
 		 * surface the order in which the axles would lock */

@@ -21,14 +21,14 @@ static const struct bc_cmd commands[] = {
 	  "       [--final-speed V] [--grade G] [--no-aero] [--no-rolling]\n"
 	  "       [--clearance-time T] [--rise-time T]\n"
 	  "       [--emergency | --circuit-failure front|rear] [--wet-road]\n"
-	  "       [--pedal-force-limit F] [--allow-over-limit]\n", &bc_stop_optset },
+	  "       [--pedal-force-limit F] [--allow-over-limit] [--gear N]\n", &bc_stop_optset },
 	{ "ideal", cmd_ideal, "ideal front/rear distribution, lockup lines, critical deceleration",
 	  "brakecalc ideal VEHICLE.yaml [--z-max Z] [--z-step Z] [--mu LIST] [--all-loads] [--wet-road]\n"
 	  "       [--speed V]\n",
 	  &bc_ideal_optset },
 	{ "efficiency", cmd_efficiency, "braking efficiency vs application pressure or friction",
 	  "brakecalc efficiency VEHICLE.yaml [--pressure-max P] [--pressure-step P] [--speed V]\n"
-	  "brakecalc efficiency VEHICLE.yaml --vs-mu [--mu-max MU] [--mu-step MU] [--speed V]\n"
+	  "brakecalc efficiency VEHICLE.yaml --vs-mu [--mu-max MU] [--mu-step MU] [--speed V] [--gear N]\n"
 	  "       [--wet-road]\n"
 	  "brakecalc efficiency VEHICLE.yaml --vs-mu --monte-carlo N [--seed S] [-j|--jobs N]\n"
 	  "       [--no-percentiles] [--tolerance PATH=sigma:X|range:X]...\n"
@@ -62,13 +62,13 @@ static const struct bc_cmd commands[] = {
 	  "brakecalc simulate VEHICLE.yaml --speed V --pressure step:P@T|ramp:P@T0-T1|FILE.csv\n"
 	  "       [--abs] [--ebd] [--relaxation-length L] [--dt T] [--t-end T] [--final-speed V]\n"
 	  "       [--every T] [--grade G] [--wet-road] [--circuit-failure front|rear]\n"
-	  "       [--pedal-force-limit F]\n", &bc_simulate_optset },
+	  "       [--pedal-force-limit F] [--gear N]\n", &bc_simulate_optset },
 	{ "retarder", cmd_retarder, "retarding force, power and the downhill grade a retarder holds",
 	  "brakecalc retarder VEHICLE.yaml [--speed V] [--decel A | --force F | --power P]\n"
 	  "       [--grade G] [--no-rolling]\n", &bc_retarder_optset },
 	{ "bias", cmd_bias, "dynamic brake bias with downforce and drag; the balance-bar setting that meets it",
 	  "brakecalc bias VEHICLE.yaml [--mu LIST] [--speed V | --speed-max V --speed-step V]\n"
-	  "       [--match-speed V --match-mu MU]\n", &bc_bias_optset },
+	  "       [--gear N] [--match-speed V --match-mu MU]\n", &bc_bias_optset },
 	{ "air", cmd_air, "air reserve over repeated full applications, FMVSS 121 reservoir ratio",
 	  "brakecalc air VEHICLE.yaml [--pressure P] [--applications N]\n", &bc_air_optset },
 };

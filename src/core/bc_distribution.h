@@ -112,6 +112,7 @@ struct bc_curve {
 	double support_k_m[BC_NSUPPORTS], wheelbase_m;
 	double knee_pa, slope;          /* the valve's, where present */
 	bool valve;
+	double drive[BC_MAX_AXLES];     /* the engaged driveline's force on each axle (v->drive_n) */
 };
 void bc_curve_init(const struct bc_vehicle *v, struct bc_curve *c);
 /* Axle forces at application pressure pa: bit for bit bc_axle_forces. */

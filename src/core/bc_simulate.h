@@ -56,6 +56,7 @@ struct bc_sim_in {
 	double p_max;                /* application pressure cap (SPEC 4.13); <= 0 or inf: none */
 	enum bc_brake_state failure; /* BC_STATE_SERVICE, or a failed circuit or axle: its axles brake
 	                                with their spring brakes, or not at all */
+	int gear;                    /* > 0: the driveline engaged in that gear (SPEC 4.17) */
 };
 /* The defaults of SPEC 4.9 (the seed's tyre, 1 ms, 10 ms rows, EBD -7/17/-35). */
 void bc_sim_defaults(struct bc_sim_in *in);
@@ -81,6 +82,7 @@ struct bc_sim_out {
 	double valve_switch_time;      /* inertia valve: when the lagged deceleration reached cut_in (NaN: never) */
 	double valve_switch_pressure;  /* ... and the application pressure then, its knee */
 	double energy_kinetic_lost, energy_brake, energy_slip, energy_aero, energy_rolling, energy_grade;
+	double energy_driveline;
 };
 /* Run until v <= v_final or t_end; on_row gets a row every `every` seconds
  * and the last state. BC_EINVAL on bad input, BC_ENOSTOP when the integrator

@@ -51,4 +51,14 @@ enum bc_status bc_bar_setting_for_share(const struct bc_vehicle *v, double phi, 
 /* s / (1 - s) outside [1/2, 2]: beyond a balance bar's usual adjustment. */
 bool bc_bar_beyond_range(double share);
 
+/* The driveline in gear (1 = first; SPEC 4.17): the wheel torque T_e i_N
+ * i_f / eta (NaN without a driveline or that gear), and each axle's tyre
+ * force T_w split_i / r_i at a speed above the declutch speed (else 0) into
+ * force_n, the sum returned. */
+double bc_driveline_wheel_torque(const struct bc_vehicle *v, int gear);
+double bc_driveline_forces(const struct bc_vehicle *v, int gear, double speed_mps, double *force_n);
+/* The first axle whose driveline force v->drive_n exceeds its lock limit
+ * mu N_j with the brakes off (the wheels would lock on the engine), else -1. */
+int bc_driveline_locks(const struct bc_vehicle *v, const struct bc_load *ld, double mu);
+
 #endif

@@ -15,6 +15,7 @@ struct bc_stop_in {
 	 * friction at the speed, bc_load_at_speed), its application pressure
 	 * capped at surface_p_max_pa; brake_force_n is then ignored */
 	double surface_mu, surface_p_max_pa;
+	int gear;                 /* > 0: the driveline engaged in that gear (SPEC 4.17) */
 	struct bc_response resp[BC_MAX_AXLES]; /* equal for all when given once */
 };
 /* The two-axle split: share[0] = s, share[1] = 1 - s. */
@@ -56,7 +57,8 @@ struct bc_stop_out {
 	 * limiting axle at the final speed (-1: none), the downforce and rolling
 	 * force at the initial speed; quadrature: the full-force phase was
 	 * integrated in speed (no closed form) */
-	double drag_energy_j, rolling_energy_j, potential_energy_j;
+	double drag_energy_j, rolling_energy_j, potential_energy_j, driveline_energy_j;
+	double driveline_force_n; /* at the tyres, engaged */
 	double brake_force_final_n, downforce_initial_n, rolling_force_initial_n;
 	int limiting_initial, limiting_final;
 	bool quadrature;

@@ -252,6 +252,19 @@ struct bc_friction {
 	double slope_spm;                   /* s/m */
 };
 
+/* The driveline's engine braking (SPEC 4.17, Gillespie ch. 3 "Driveline
+ * Drag"): with gear N engaged above the declutch speed the wheels carry
+ * T_e i_N i_f / eta, split over the driven axles. */
+#define BC_MAX_GEARS 16
+struct bc_driveline {
+	bool present;
+	double split[BC_MAX_AXLES];         /* each axle's share of the wheel torque (0: not driven) */
+	double engine_braking_nm;           /* motoring torque at the crankshaft, closed throttle */
+	int ngears;
+	double gear_ratio[BC_MAX_GEARS];
+	double final_drive, efficiency, declutch_mps;
+};
+
 struct bc_requirement {
 	const char *name;
 	size_t load;   /* index into the vehicle's loads */
@@ -275,6 +288,11 @@ struct bc_vehicle {
 	double drag_c_kg_per_m;   /* aero: F = C v^2 */
 	struct bc_aero aero;      /* downforce and drag height (SPEC 4.17) */
 	struct bc_friction friction; /* tyre friction against speed (SPEC 4.17) */
+	struct bc_driveline driveline; /* engine braking through the gears (SPEC 4.17) */
+	/* the engaged driveline's tyre force on each axle at the speed an
+	 * analysis is made at (SPEC 4.17): the installed curve adds it to the
+	 * axle's brake force; 0 (the file's vehicle) without --gear */
+	double drive_n[BC_MAX_AXLES];
 	double rolling_resistance; /* f0 */
 	double rolling_f2_s2pm2;   /* f2 of f0 + f2 v^2 (SPEC 4.17; 0: constant) */
 	bool rolling_split;        /* the file gave {f0, f2} */

@@ -378,7 +378,7 @@ static inline double curve_axle_force(const struct bc_curve *c, int j, double pa
 	double p = (c->valved[j] && c->valve && pc > c->knee_pa ? c->knee_pa + c->slope * (pc - c->knee_pa) : pc) -
 		   c->pushout[j];
 
-	return p > 0 ? c->k[j] * p : 0.0;
+	return (p > 0 ? c->k[j] * p : 0.0) + c->drive[j]; /* + the driveline's (0.0 exactly without one) */
 }
 
 static inline __attribute__((always_inline)) double curve_forces_n(const struct bc_curve *c, double pa, double *f,
@@ -420,6 +420,7 @@ void bc_curve_init(const struct bc_vehicle *v, struct bc_curve *c)
 		c->support[j] = (unsigned char)ax->support;
 		c->share[j] = ax->share;
 		c->transfer_c[j] = ax->transfer_c;
+		c->drive[j] = v->drive_n[j];
 		c->all_lone &= c->lone[j];
 	}
 	c->support_k_m[0] = v->support_k_m[0];

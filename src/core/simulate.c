@@ -27,8 +27,9 @@
 #define S_EAERO(s) (S_EB(s) + 2)
 #define S_EROLL(s) (S_EB(s) + 3)
 #define S_EGRADE(s) (S_EB(s) + 4)
-#define S_NUM(s) (S_EB(s) + 5)
-#define S_MAX (7 + 2 * BC_MAX_AXLES)
+#define S_EDRIVE(s) (S_EB(s) + 5)
+#define S_NUM(s) (S_EB(s) + 6)
+#define S_MAX (8 + 2 * BC_MAX_AXLES)
 
 #define SIM_RTOL 1e-6
 #define SIM_MAX_SUBSTEPS 2000000L
@@ -221,6 +222,7 @@ static double slip_of(double w, double r, double v)
 
 struct forces {
 	double fz[BC_MAX_AXLES], kappa[BC_MAX_AXLES], fx[BC_MAX_AXLES], tb[BC_MAX_AXLES], troll[BC_MAX_AXLES];
+	double tdrive[BC_MAX_AXLES]; /* the engaged driveline's torque on the axle (SPEC 4.17) */
 	double p[BC_MAX_AXLES], pa, aero, gradef;
 };
 
@@ -245,6 +247,10 @@ static void eval_forces(const struct sim *s, double t, const double *x, struct f
 		/* (f0 + f2 v^2) N_i r_i (SPEC 4.17; f2 = 0 leaves f0 exactly) */
 		f->troll[i] = (s->v->rolling_resistance + s->v->rolling_f2_s2pm2 * v * v) * f->fz[i] * s->r[i] *
 			      tanh(w / W_EPS);
+		/* --gear: T_w,i tanh(w / w_eps) above the declutch speed */
+		f->tdrive[i] = in->gear > 0 && v > s->v->driveline.declutch_mps && s->v->driveline.split[i] > 0
+				       ? bc_driveline_wheel_torque(s->v, in->gear) * s->v->driveline.split[i] * tanh(w / W_EPS)
+				       : 0.0;
 	}
 	f->aero = s->v->drag_c_kg_per_m * v * v;
 	f->gradef = s->w * s->grade_sin;
@@ -266,12 +272,12 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 		fx += f.fx[i];
 	d[S_V] = (fx - f.aero - f.gradef) / s->m;
 	d[S_S] = v;
-	d[S_EB(s)] = d[S_ESLIP(s)] = d[S_EROLL(s)] = 0;
+	d[S_EB(s)] = d[S_ESLIP(s)] = d[S_EROLL(s)] = d[S_EDRIVE(s)] = 0;
 	for (i = 0; i < s->n; i++) {
 		double w = x[S_W(s, i)];
 
 		/* wheel: I dw/dt = -Fx r - T_b tanh(w/w_eps) - T_roll */
-		d[S_W(s, i)] = (-f.fx[i] * s->r[i] - f.tb[i] - f.troll[i]) / in->inertia[i];
+		d[S_W(s, i)] = (-f.fx[i] * s->r[i] - f.tb[i] - f.troll[i] - f.tdrive[i]) / in->inertia[i];
 		if (in->relaxation_m > 0)
 			d[S_K(s, i)] = v / in->relaxation_m * (slip_of(w, s->r[i], v) - x[S_K(s, i)]);
 		else
@@ -279,6 +285,7 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 		d[S_EB(s)] += f.tb[i] * w;
 		d[S_ESLIP(s)] += -f.fx[i] * (v - w * s->r[i]);
 		d[S_EROLL(s)] += f.troll[i] * w;
+		d[S_EDRIVE(s)] += f.tdrive[i] * w;
 	}
 	d[S_EAERO(s)] = f.aero * v;
 	d[S_EGRADE(s)] = f.gradef * v;
@@ -659,5 +666,6 @@ enum bc_status bc_simulate(const struct bc_sim_in *in, bc_sim_row_fn on_row, voi
 	out->energy_aero = x[S_EAERO(&s)];
 	out->energy_rolling = x[S_EROLL(&s)];
 	out->energy_grade = x[S_EGRADE(&s)];
+	out->energy_driveline = x[S_EDRIVE(&s)];
 	return BC_OK;
 }

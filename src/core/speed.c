@@ -173,3 +173,41 @@ enum bc_status bc_bar_setting_for_share(const struct bc_vehicle *v, double phi, 
 	*share = af / (af + *k * ar);
 	return BC_OK;
 }
+
+double bc_driveline_wheel_torque(const struct bc_vehicle *v, int gear)
+{
+	const struct bc_driveline *d = &v->driveline;
+
+	if (!d->present || gear < 1 || gear > d->ngears)
+		return BC_NAN;
+	/* power flows from the wheels into the engine: the losses add to the
+	 * retarding torque */
+	return d->engine_braking_nm * d->gear_ratio[gear - 1] * d->final_drive / d->efficiency;
+}
+
+double bc_driveline_forces(const struct bc_vehicle *v, int gear, double speed_mps, double *force_n)
+{
+	double tw = bc_driveline_wheel_torque(v, gear), sum = 0;
+	bool engaged = isfinite(tw) && speed_mps > v->driveline.declutch_mps;
+	int j;
+
+	for (j = 0; j < v->naxles; j++) {
+		force_n[j] = engaged && v->driveline.split[j] > 0
+				     ? tw * v->driveline.split[j] / v->axle[j].tire_radius_m : 0.0;
+		sum += force_n[j];
+	}
+	return sum;
+}
+
+int bc_driveline_locks(const struct bc_vehicle *v, const struct bc_load *ld, double mu)
+{
+	double n[BC_MAX_AXLES];
+	int j;
+
+	/* the brakes off: the tyres carry the driveline's force alone */
+	bc_axle_loads(v, ld, v->drive_n, n, NULL);
+	for (j = 0; j < v->naxles; j++)
+		if (v->drive_n[j] > 0 && !(v->drive_n[j] <= mu * n[j]))
+			return j;
+	return -1;
+}

@@ -30,12 +30,17 @@ struct stop_sys {
 	const struct bc_load *ld;
 	double mu, p_max;
 	bool surface;
+	/* the engaged driveline (SPEC 4.17): its tyre force above the declutch
+	 * speed; folded into R where it acts over the whole stop */
+	int gear;
+	double drive_n, declutch_mps;
+	bool drive_folded;
 };
 
 /* State integrated over time: speed, distance, brake, rolling and drag
  * energy (one array for the shared integrator). */
-struct stop_state { double v, s, e, er, ed; };
-#define STOP_N 5
+struct stop_state { double v, s, e, er, ed, ee; };
+#define STOP_N 6
 
 /* The largest wheels-unlocked brake force on the surface at speed sp, its
  * pressure capped at p_max (SPEC 4.17); NaN where there is none. */
@@ -45,11 +50,22 @@ static double surface_force(const struct stop_sys *y, double sp, int *limiting)
 	struct bc_speed_terms t;
 	struct bc_application app;
 
+	const struct bc_vehicle *v = y->v;
+	struct bc_vehicle w;
+
 	if (limiting)
 		*limiting = -1;
-	if (bc_load_at_speed(y->v, y->ld, fmax(sp, 0.0), &ldv, &t) != BC_OK ||
-	    bc_unlocked_application(y->v, &ldv, y->mu * t.friction_factor, y->p_max, BC_LIM_NONE, &app) != BC_OK)
+	if (y->gear > 0) {
+		/* the driven axles' brakes get their limit less the driveline's force */
+		w = *y->v;
+		bc_driveline_forces(&w, y->gear, sp, w.drive_n);
+		v = &w;
+	}
+	if (bc_load_at_speed(v, y->ld, fmax(sp, 0.0), &ldv, &t) != BC_OK ||
+	    bc_unlocked_application(v, &ldv, y->mu * t.friction_factor, y->p_max, BC_LIM_NONE, &app) != BC_OK)
 		return BC_NAN;
+	if (y->gear > 0 && bc_driveline_locks(v, &ldv, y->mu * t.friction_factor) >= 0)
+		return BC_NAN; /* the wheels lock on the engine alone */
 	if (limiting && !app.capped)
 		*limiting = app.limiting;
 	return app.z * bc_load_weight(&ldv);
@@ -70,6 +86,18 @@ static double ramp_at(const struct stop_sys *y, double t)
 	return f;
 }
 
+/* The driveline's tyre force at speed sp, unless folded into R. */
+static double drive_at(const struct stop_sys *y, double sp)
+{
+	return !y->drive_folded && sp > y->declutch_mps ? y->drive_n : 0.0;
+}
+
+/* ... and the whole of it, for its energy. */
+static double drive_total_at(const struct stop_sys *y, double sp)
+{
+	return y->drive_folded ? y->drive_n : drive_at(y, sp);
+}
+
 /* Rolling resistance (f0 + f2 v^2)(W cos th + K v^2). */
 static double rolling_at(const struct stop_sys *y, double sp)
 {
@@ -85,19 +113,20 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 
 	if (y->surface)
 		fb = ramp_at(y, t) * surface_force(y, x[0], NULL);
-	d[0] = -(fb + y->R + y->C * v2 + y->D4 * v2 * v2) / y->M;
+	d[0] = -(fb + drive_at(y, x[0]) + y->R + y->C * v2 + y->D4 * v2 * v2) / y->M;
 	d[1] = x[0];
 	d[2] = fb * x[0];
 	d[3] = rolling_at(y, x[0]) * x[0];
 	d[4] = y->c_drag * v2 * x[0];
+	d[5] = drive_total_at(y, x[0]) * x[0];
 }
 
 /* One Dormand-Prince step; returns the error estimate (relative, on v and s). */
 static double dp45_step(const struct stop_sys *y, double t, const struct stop_state *x, double h,
 			struct stop_state *out)
 {
-	static const double atol[STOP_N] = { 1e-3, 1e-3, BC_INF, BC_INF, BC_INF };
-	double xa[STOP_N] = { x->v, x->s, x->e, x->er, x->ed }, o[STOP_N];
+	static const double atol[STOP_N] = { 1e-3, 1e-3, BC_INF, BC_INF, BC_INF, BC_INF };
+	double xa[STOP_N] = { x->v, x->s, x->e, x->er, x->ed, x->ee }, o[STOP_N];
 	double err = bc_dp45_step(deriv, y, t, xa, STOP_N, h, atol, o);
 
 	out->v = o[0];
@@ -105,6 +134,7 @@ static double dp45_step(const struct stop_sys *y, double t, const struct stop_st
 	out->e = o[2];
 	out->er = o[3];
 	out->ed = o[4];
+	out->ee = o[5];
 	return err;
 }
 
@@ -121,7 +151,7 @@ static int quad_fn(const void *ctx, double sp, double *q)
 	const struct quad_ctx *c = ctx;
 	const struct stop_sys *y = c->y;
 	double fb = full_brake_force(y, sp), v2 = sp * sp;
-	double f = fb + y->R + y->C * v2 + y->D4 * v2 * v2;
+	double f = fb + drive_at(y, sp) + y->R + y->C * v2 + y->D4 * v2 * v2;
 
 	if (!(f > 0) || !isfinite(f)) {
 		((struct quad_ctx *)c)->stop_speed = sp;
@@ -132,19 +162,32 @@ static int quad_fn(const void *ctx, double sp, double *q)
 	q[2] = fb * q[0];
 	q[3] = rolling_at(y, sp) * q[0];
 	q[4] = y->c_drag * v2 * q[0];
+	q[5] = drive_total_at(y, sp) * q[0];
 	return 0;
 }
 
 #define STOP_QUAD_RTOL 1e-12
 
-/* From va down to vb; q = {s, t, brake, rolling, drag energy}. */
+/* From va down to vb; q = {s, t, brake, rolling, drag, driveline energy};
+ * split at the declutch speed, where the force jumps. */
 static enum bc_status quad_phase(const struct stop_sys *y, double va, double vb, double *q, double *stop_speed)
 {
 	struct quad_ctx c = { y, BC_NAN };
-	double tmp[5];
+	double tmp[6];
 	enum bc_status st;
 
-	memset(q, 0, 5 * sizeof *q);
+	if (y->gear > 0 && !y->drive_folded && y->declutch_mps > vb && y->declutch_mps < va) {
+		double q2[6];
+		int i;
+
+		st = quad_phase(y, va, y->declutch_mps, q, stop_speed);
+		if (st == BC_OK)
+			st = quad_phase(y, y->declutch_mps, vb, q2, stop_speed);
+		for (i = 0; i < 6 && st == BC_OK; i++)
+			q[i] += q2[i];
+		return st;
+	}
+	memset(q, 0, 6 * sizeof *q);
 	if (!(va > vb))
 		return BC_OK;
 	/* both ends first: a force <= 0 at the lowest speed is the usual case */
@@ -152,7 +195,7 @@ static enum bc_status quad_phase(const struct stop_sys *y, double va, double vb,
 		*stop_speed = c.stop_speed;
 		return BC_ENOSTOP;
 	}
-	st = bc_quad_gk15(quad_fn, &c, vb, va, 5, 2, STOP_QUAD_RTOL, q);
+	st = bc_quad_gk15(quad_fn, &c, vb, va, 6, 2, STOP_QUAD_RTOL, q);
 	if (st == BC_EINVAL) {
 		*stop_speed = c.stop_speed;
 		return BC_ENOSTOP;
@@ -169,7 +212,7 @@ struct stop_track {
 	double when[EV_N];
 	bool hit[EV_N];
 	double e_end; /* brake energy at the end */
-	double er_end, ed_end; /* rolling and drag energy there */
+	double er_end, ed_end, ee_end; /* rolling, drag and driveline energy there */
 };
 
 /* Record a crossing inside the accepted step (t, x) -> (t + h, xn) by bisection
@@ -207,6 +250,7 @@ static void find_crossings(const struct stop_sys *y, double t, const struct stop
 			tr->e_end = m.e;
 			tr->er_end = m.er;
 			tr->ed_end = m.ed;
+			tr->ee_end = m.ee;
 		}
 	}
 }
@@ -294,8 +338,8 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		       const struct bc_stop_in *in, struct bc_stop_out *out)
 {
 	struct stop_sys y;
-	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0, 0, 0 };
-	struct stop_state x = { 0, 0, 0, 0, 0 };
+	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0, 0, 0, 0 };
+	struct stop_state x = { 0, 0, 0, 0, 0, 0 };
 	double w = bc_load_weight(ld), theta = atan(in->grade);
 	double kinks[1 + 2 * BC_MAX_AXLES], t_full = 0, approx_delay = 0, t_first = BC_INF;
 	double v0 = in->v0_mps, v1 = in->v1_mps;
@@ -330,9 +374,26 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 	y.p_max = in->surface_p_max_pa;
 	y.surface = in->surface_mu > 0;
 	y.fb = in->brake_force_n;
+	y.gear = in->gear;
+	y.drive_n = 0;
+	y.declutch_mps = v->driveline.declutch_mps;
+	y.drive_folded = false;
+	if (in->gear > 0) {
+		double fe[BC_MAX_AXLES];
+
+		y.drive_n = bc_driveline_forces(v, in->gear, BC_INF, fe); /* engaged */
+		if (!isfinite(y.drive_n))
+			return BC_EINVAL;
+		if (y.declutch_mps <= v1) {
+			/* engaged over the whole stop: a constant, the closed forms hold */
+			y.drive_folded = true;
+			y.R += y.drive_n;
+		}
+	}
 	out->stop_speed_mps = BC_NAN;
 	out->limiting_initial = out->limiting_final = -1;
-	out->quadrature = y.surface || fabs(y.D4) > 0;
+	out->quadrature = y.surface || fabs(y.D4) > 0 || (y.gear > 0 && !y.drive_folded && y.declutch_mps < v0);
+	out->driveline_force_n = y.drive_n;
 	if (y.surface) {
 		y.fb = surface_force(&y, v0, &out->limiting_initial);
 		if (!isfinite(y.fb))
@@ -393,8 +454,9 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->brake_energy_j = tr.e_end;
 		out->rolling_energy_j = tr.er_end;
 		out->drag_energy_j = tr.ed_end;
+		out->driveline_energy_j = tr.ee_end;
 	} else if (out->quadrature) {
-		double q[5];
+		double q[6];
 
 		/* no closed form: the quadrature in speed (SPEC 4.17) */
 		out->response_time_s = t_full;
@@ -409,6 +471,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->brake_energy_j = x.e + q[2];
 		out->rolling_energy_j = x.er + q[3];
 		out->drag_energy_j = x.ed + q[4];
+		out->driveline_energy_j = x.ee + q[5];
 		for (i = EV_B; i < EV_N; i++) {
 			double stop_speed;
 
@@ -418,7 +481,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 			}
 		}
 	} else {
-		double sb, tb, q[5];
+		double sb, tb, q[6];
 
 		out->response_time_s = t_full;
 		out->response_distance_m = x.s;
@@ -434,8 +497,9 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		if (quad_phase(&y, x.v, v1, q, &out->stop_speed_mps) == BC_OK) {
 			out->rolling_energy_j = x.er + q[3];
 			out->drag_energy_j = x.ed + q[4];
+			out->driveline_energy_j = x.ee + q[5];
 		} else {
-			out->rolling_energy_j = out->drag_energy_j = BC_NAN;
+			out->rolling_energy_j = out->drag_energy_j = out->driveline_energy_j = BC_NAN;
 		}
 		for (i = EV_B; i < EV_N; i++) {
 			if (!tr.hit[i] && tr.speed[i] >= v1) {

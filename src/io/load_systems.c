@@ -556,3 +556,115 @@ int bc_ld_load_retarder(const struct bc_ynode *root, struct bc_vehicle_doc *d, s
 	r->present = true;
 	return 0;
 }
+
+/* driveline: {driven, torque_split, engine_braking, gear_ratios, final_drive,
+ * efficiency, declutch_speed} (SPEC 4.17). */
+int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	static const char *const keys[] = { "driven", "torque_split", "engine_braking", "gear_ratios", "final_drive",
+					    "efficiency", "declutch_speed" };
+	struct bc_vehicle *v = &d->v;
+	struct bc_driveline *dl = &v->driveline;
+	const struct bc_ynode *n, *dr, *ts, *gr, *c;
+	const struct bc_ynode *names[BC_MAX_AXLES];
+	double split[BC_MAX_AXLES], sum = 0;
+	int nd = 0, i, j;
+
+	if (bc_ld_get_map(root, "driveline", &n, e))
+		return -1;
+	if (!n)
+		return 0;
+	if (bc_ld_check_keys(n, "driveline", keys, NKEYS(keys), e))
+		return -1;
+	dr = bc_ytree_get(n, "driven");
+	gr = bc_ytree_get(n, "gear_ratios");
+	ts = bc_ytree_get(n, "torque_split");
+	if (!dr) {
+		bc_err_at(e, &n->pos, "driveline: missing key 'driven' (the axle or axles the engine drives)");
+		return -1;
+	}
+	if (!gr) {
+		bc_err_at(e, &n->pos, "driveline: missing key 'gear_ratios' (--gear N takes the Nth)");
+		return -1;
+	}
+	if (dr->type == BC_Y_SCALAR) {
+		names[nd++] = dr;
+	} else if (dr->type == BC_Y_SEQ) {
+		for (c = dr->child; c; c = c->next) {
+			if (nd >= BC_MAX_AXLES) {
+				bc_err_at(e, &c->pos, "driveline.driven: at most %d axles", BC_MAX_AXLES);
+				return -1;
+			}
+			if (bc_ld_scalar_of(c, e))
+				return -1;
+			names[nd++] = c;
+		}
+		if (!nd) {
+			bc_err_at(e, &dr->pos, "driveline.driven: name at least one axle");
+			return -1;
+		}
+	} else {
+		bc_err_at(e, &dr->pos, "driveline.driven: an axle name or a list of names");
+		return -1;
+	}
+	if (nd == 1 && !ts) {
+		split[0] = 1;
+	} else {
+		if (!ts || ts->type != BC_Y_SEQ) {
+			bc_err_at(e, ts ? &ts->pos : &dr->pos,
+				  "driveline: %d driven axles need 'torque_split', a list of their shares", nd);
+			return -1;
+		}
+		for (c = ts->child, i = 0; c; c = c->next, i++) {
+			if (i >= nd) {
+				bc_err_at(e, &c->pos, "driveline.torque_split: %d shares for %d driven axles", i + 1, nd);
+				return -1;
+			}
+			if (bc_ld_node_qty(c, BC_DIM_NONE, 0, &split[i], e) || bc_ld_check_range(c, split[i], R_UNIT_CLOSED, e))
+				return -1;
+			sum += split[i];
+		}
+		if (i != nd || !(fabs(sum - 1) <= 1e-9)) {
+			bc_err_at(e, &ts->pos, "driveline.torque_split: %d shares summing to 1 (got %d, sum %g)", nd, i, sum);
+			return -1;
+		}
+	}
+	for (i = 0; i < nd; i++) {
+		for (j = 0; j < v->naxles && strcmp(v->axle[j].name, names[i]->value) != 0; j++)
+			;
+		if (j == v->naxles) {
+			bc_err_at(e, &names[i]->pos, "driveline.driven: no axle named '%.40s'", names[i]->value);
+			return -1;
+		}
+		if (dl->split[j] > 0) {
+			bc_err_at(e, &names[i]->pos, "driveline.driven: '%.40s' named twice", names[i]->value);
+			return -1;
+		}
+		dl->split[j] = split[i]; /* a 0 share drives nothing */
+	}
+	if (gr->type != BC_Y_SEQ || !gr->child) {
+		bc_err_at(e, &gr->pos, "driveline.gear_ratios: a list of ratios, first gear first");
+		return -1;
+	}
+	for (c = gr->child, dl->ngears = 0; c; c = c->next) {
+		if (dl->ngears >= BC_MAX_GEARS) {
+			bc_err_at(e, &c->pos, "driveline.gear_ratios: at most %d gears", BC_MAX_GEARS);
+			return -1;
+		}
+		if (bc_ld_node_qty(c, BC_DIM_NONE, 0, &dl->gear_ratio[dl->ngears], e) ||
+		    bc_ld_check_range(c, dl->gear_ratio[dl->ngears], R_POS, e))
+			return -1;
+		dl->ngears++;
+	}
+	if (bc_ld_get_qty(n, "driveline", "engine_braking", BC_DIM_ENERGY, 0, R_NONNEG, true, 0, &dl->engine_braking_nm, e) ||
+	    bc_ld_get_qty(n, "driveline", "final_drive", BC_DIM_NONE, 0, R_POS, false, 1, &dl->final_drive, e) ||
+	    bc_ld_get_qty(n, "driveline", "efficiency", BC_DIM_NONE, 0, R_UNIT_CLOSED, false, 1, &dl->efficiency, e) ||
+	    bc_ld_get_qty(n, "driveline", "declutch_speed", BC_DIM_SPEED, 0, R_NONNEG, false, 0, &dl->declutch_mps, e))
+		return -1;
+	if (!(dl->efficiency > 0)) {
+		bc_err_at(e, &bc_ytree_get(n, "efficiency")->pos, "driveline.efficiency must lie in (0, 1]");
+		return -1;
+	}
+	dl->present = true;
+	return 0;
+}

@@ -13,7 +13,7 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 {
 	static const char *const keys[] = { "brakecalc", "name", "wheelbase", "tire_radius", "loads",
 					    "brakes", "proportioning", "hydraulics", "aero",
-					    "rolling_resistance", "friction", "rotating_mass_factor", "response",
+					    "rolling_resistance", "friction", "driveline", "rotating_mass_factor", "response",
 					    "requirements", "wet_road_valve", "retarder", "review",
 					    "tolerances", "wheel_inertia", "tyres", "tyre", "ebd", "abs",
 					    "lockup_risk", "air_system", "axles", "groups", "units" };
@@ -60,7 +60,7 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 		return -1;
 	}
 	if (bc_ld_load_hydraulics(root, d, e) || bc_ld_load_aero(root, d, e) ||
-	    bc_ld_load_rolling(root, d, e) || bc_ld_load_friction(root, d, e) ||
+	    bc_ld_load_rolling(root, d, e) || bc_ld_load_friction(root, d, e) || bc_ld_load_driveline(root, d, e) ||
 	    bc_ld_get_qty(root, "the vehicle file", "rotating_mass_factor", BC_DIM_NONE, 0, R_GE1, false, 1,
 		    &v->rotating_mass_factor, e) ||
 	    bc_ld_load_response(root, d, e) || bc_ld_load_requirements(root, d, e) || bc_ld_load_retarder(root, d, e) ||

@@ -1978,5 +1978,57 @@ awk -v a="$($JGET "$T/sdf2.json" summary.distance)" -v b="$($JGET "$T/sfs.json" 
 run_json "sim drag height" "$T/sdh.json" simulate $PF --speed 110km/h --pressure step:1MPa@0 --t-end 0.01 \
 	--set aero.drag_height=0.6m
 jcheck "sim drag height front" "$T/sdh.json" rows.0.load_front "$(awk 'BEGIN { printf "%.9g", 2082.386183475 - 606.4938271605 * (0.6 - 0.245) / 1.525 }')" 0.01
+# ---- SPEC 4.17: the driveline and --gear ----
+# T_w = T_e i_N i_f / eta = 20 x 1.6 x 3.5 / 0.9 = 124.444 N*m on the rear,
+# F_E = T_w / r = 124.444 / 0.235 = 529.551 N at the tyres
+DL='driveline={driven: rear, engine_braking: 20 N*m, gear_ratios: [2.6, 2.0, 1.6], final_drive: 3.5, efficiency: 0.9, declutch_speed: 15 km/h}'
+DL0='driveline={driven: rear, engine_braking: 20 N*m, gear_ratios: [2.6, 2.0, 1.6], final_drive: 3.5, efficiency: 0.9}'
+run_json "driveline show" "$T/dls.json" show $PF --set "$DL"
+jcheck "driveline wheel torque" "$T/dls.json" driveline.gears.2.wheel_torque 124.44444 1e-4
+# engaged to rest: the closed form with F0 = F_b + F_E, the same as --force F_b + F_E
+run_json "gear closed form" "$T/dg1.json" stop $PF --speed 100km/h --force 3kN --gear 3 --set "$DL0" --no-aero
+run_json "gear as force" "$T/dg2.json" stop $PF --speed 100km/h --force 3529.5508274231679N --no-aero
+jcheck "gear = force" "$T/dg1.json" distance "$($JGET "$T/dg2.json" distance)" 1e-9
+jcheck "gear driveline force" "$T/dg1.json" driveline_force 529.55083 1e-4
+jstr "gear closed form used" "$T/dg1.json" integration "closed form"
+ebal2() { # NAME FILE: brake + rolling + drag + driveline = kinetic + potential (1e-9)
+	awk -v b="$($JGET "$2" brake_energy)" -v r="$($JGET "$2" rolling_energy)" -v d="$($JGET "$2" drag_energy)" \
+		-v g="$($JGET "$2" driveline_energy)" -v k="$($JGET "$2" kinetic_energy)" -v p="$($JGET "$2" potential_energy)" \
+		'BEGIN { e = (b + r + d + g) - (k + p); if (e < 0) e = -e; exit !(e <= 1e-9 * k) }' && ok || bad "$1: energy balance"
+}
+ebal2 "gear closed form" "$T/dg1.json"
+# the clutch opens at 15 km/h: the quadrature, split there
+run_json "gear declutch" "$T/dg3.json" stop $PF --speed 100km/h --force 3kN --gear 3 --set "$DL"
+jstr "gear declutch quadrature" "$T/dg3.json" integration "quadrature in speed"
+ebal2 "gear declutch" "$T/dg3.json"
+awk -v a="$($JGET "$T/dg3.json" driveline_energy)" 'BEGIN { exit !(a > 0) }' && ok || bad "gear: no driveline energy"
+# on a surface the driven axle's brakes get its limit less F_E
+run_json "gear mu" "$T/dg4.json" stop $PF --speed 110km/h --mu 1.4 --gear 3 --set "$DL"
+ebal2 "gear mu" "$T/dg4.json"
+jcheck "gear mu rear driveline" "$T/dg4.json" axles.1.driveline_force 529.55083 1e-4
+jcheck "gear mu front driveline" "$T/dg4.json" axles.0.driveline_force 0 0
+awk -v a="$($JGET "$T/dg4.json" brake_force)" -v b="$($JGET "$T/sd1.json" brake_force)" 'BEGIN { exit !(a < b) }' && ok ||
+	bad "gear mu: the brakes' force is not below the no-gear one"
+# bias with the gear: the driveline's force per axle, the brakes' force the rest
+run_json "bias gear" "$T/bg.json" bias $PF --mu 1.4 --speed 100km/h --gear 3 --set "$DL"
+jcheck "bias gear driveline" "$T/bg.json" rows.0.axles.1.driveline_force 529.55083 1e-4
+jcheck "bias gear tyre = brake + driveline" "$T/bg.json" rows.0.axles.1.force \
+	"$(awk -v n="$($JGET "$T/bg.json" rows.0.axles.1.load)" 'BEGIN { printf "%.12g", 1.4 * n - 529.5508274231679 }')" 1e-6
+jcheck "bias gear number" "$T/bg.json" gear 3 0
+# efficiency --vs-mu --gear: the tyre force at the lock includes the driveline's
+run_json "efficiency gear" "$T/eg.json" efficiency $PF --vs-mu --speed 80km/h --gear 3 --mu-max 1.4 --mu-step 0.7 --set "$DL"
+expect_usage "gear locks on the engine" "lock on the engine" efficiency $PF --vs-mu --speed 80km/h --gear 1 --set "$DL"
+expect_usage "gear without driveline" "driveline" stop $PF --speed 50km/h --mu 1 --gear 2
+expect_usage "gear out of range" "gears 1 to 3" stop $PF --speed 50km/h --mu 1 --gear 4 --set "$DL"
+expect_usage "gear not whole" "a gear number" stop $PF --speed 50km/h --mu 1 --gear 1.5 --set "$DL"
+expect_usage "gear vs pressure" "goes with --vs-mu" efficiency $PF --gear 2 --set "$DL"
+# simulate: the driven wheels carry T_w tanh(w / w_eps); the energies balance
+run_json "simulate gear" "$T/sg.json" simulate $PF --speed 100km/h --pressure step:2MPa@0 --gear 3 --set "$DL"
+awk -v k="$($JGET "$T/sg.json" summary.energy_kinetic_lost)" -v b="$($JGET "$T/sg.json" summary.energy_brake)" \
+	-v s="$($JGET "$T/sg.json" summary.energy_slip)" -v a="$($JGET "$T/sg.json" summary.energy_aero)" \
+	-v r="$($JGET "$T/sg.json" summary.energy_rolling)" -v g="$($JGET "$T/sg.json" summary.energy_grade)" \
+	-v e="$($JGET "$T/sg.json" summary.energy_driveline)" \
+	'BEGIN { d = k - (b + s + a + r + g + e); if (d < 0) d = -d; exit !(e > 0 && d <= 1e-6 * k) }' && ok ||
+	bad "simulate --gear: energy balance"
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
