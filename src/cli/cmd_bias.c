@@ -80,7 +80,7 @@ struct bias_point {
 	struct bc_speed_terms t;
 	struct bc_ideal_point ip;
 	struct bc_mu_point mp;
-	bool ideal_ok, lock_ok;
+	bool ideal_ok, lock_ok, falling;
 	double z, decel, bar_share;
 	double drive[BC_MAX_AXLES];  /* the driveline's force on each axle (--gear) */
 };
@@ -104,11 +104,16 @@ static int bias_at(struct bc_cli *c, double speed, double mu, int gear, struct b
 	if (bc_cli_load_at_speed(c, c->load, speed, &ldv, &p->t))
 		return -1;
 	w = bc_load_weight(&ldv);
-	x = mu * p->t.friction_factor * (w + ldv.lift_n); /* X at the ideal point */
-	p->z = x / w;
+	/* the ideal point: every axle at its limit (X = mu f_v (W + F_L) at
+	 * constant friction) */
+	p->ideal_ok = bc_ideal_on_mu(v, &ldv, mu * p->t.friction_factor, &p->ip, &p->falling) == BC_OK;
+	x = p->ip.z * w;
+	p->z = p->ip.z;
 	p->decel = bc_speed_decel(&ldv, &p->t, x);
-	p->ideal_ok = bc_ideal_at(v, &ldv, p->z, &p->ip) == BC_OK;
 	p->lock_ok = bc_efficiency_at_mu(v, &ldv, mu * p->t.friction_factor, &p->mp) == BC_OK;
+	p->falling |= p->mp.falling_load;
+	if (p->falling)
+		p->ideal_ok = p->lock_ok = false; /* past the peak load: the point is null (SPEC 4.17) */
 	p->bar_share = BC_NAN;
 	for (j = 0; j < v->naxles; j++)
 		brake[j] = p->ideal_ok ? p->ip.axle_force_n[j] - p->drive[j] : BC_NAN;
@@ -170,7 +175,9 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 		bc_out_num(d, row, "bar_front_share", "bar s", BC_Q_NONE, 4, BC_NAN);
 		bc_out_str(d, row, "bar_beyond_range", "beyond 2:1", NULL);
 	}
-	bc_out_bool(d, row, "rear_liftoff", "lift-off", !ok || (p->lock_ok && p->mp.rear_liftoff));
+	bc_out_bool(d, row, "rear_liftoff", "lift-off", !p->falling && (!ok || (p->lock_ok && p->mp.rear_liftoff)));
+	if (v->friction.has_load)
+		bc_out_bool(d, row, "falling_load", "falling load", p->falling);
 	for (j = 0; j < v->naxles; j++) {
 		load[j] = ok ? p->ip.axle_load_n[j] : BC_NAN;
 		force[j] = ok ? p->ip.axle_force_n[j] - p->drive[j] : BC_NAN; /* the brake's */

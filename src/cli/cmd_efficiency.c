@@ -137,6 +137,7 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 	const struct bc_vehicle *v = a->gear > 0 ? &a->vg : &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
 	struct bc_onode *arr;
+	bool falling_warned = false;
 	long n, i;
 
 	if (BC_SEEN(a, O_PMAX) || BC_SEEN(a, O_PSTEP)) {
@@ -177,6 +178,15 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 		bc_out_num(d, row, "lock_pressure_rear", "Pa lock r", BC_Q_PRESSURE, 1,
 			   bc_support_lock_pressure(v, &p, BC_REAR));
 		bc_out_bool(d, row, "rear_liftoff", "lift-off", p.rear_liftoff);
+		if (v->friction.has_load) {
+			/* SPEC 4.17: past the peak of mu N the row is null */
+			bc_out_bool(d, row, "falling_load", "falling load", p.falling_load);
+			if (p.falling_load && !falling_warned) {
+				fprintf(c->err, "brakecalc: warning: from mu %g an axle's lock or the ideal point puts its "
+					"tyres beyond the peak of mu N (friction.load): those rows are null\n", mu);
+				falling_warned = true;
+			}
+		}
 		{
 			static const char *const keys[] = { "lock_pressure", "efficiency" };
 			static const enum bc_qty q[] = { BC_Q_PRESSURE, BC_Q_NONE };
@@ -384,7 +394,7 @@ static int vs_mu_mc(struct bc_cli *c, struct eff_args *a, long n)
 			bc_out_num(d, row, "efficiency_p95", "E p95", BC_Q_NONE, 4, pc[2]);
 		}
 		bc_out_num(d, row, "z_max_mean", "z max mean", BC_Q_Z, 4, mean[1]);
-		if (a->mc.percentiles && !a->at_speed) {
+		if (a->mc.percentiles && !a->at_speed && !c->vdoc.v.friction.has_load) {
 			bc_out_num(d, row, "z_max_p05", "z max p5", BC_Q_Z, 4, pc[0] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p50", "z max p50", BC_Q_Z, 4, pc[1] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p95", "z max p95", BC_Q_Z, 4, pc[2] * m.mu[k]);

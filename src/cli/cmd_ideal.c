@@ -159,6 +159,18 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 			}
 			continue;
 		}
+		if (v->friction.has_load) {
+			/* SPEC 4.17: with a load sensitivity the lockup lines are curves:
+			 * only their meeting point, the ideal point on mu */
+			struct bc_ideal_point ip;
+			bool falling = false;
+			bool ok = bc_ideal_on_mu(v, ld, mu, &ip, &falling) == BC_OK && !falling;
+
+			lk.front_intercept_n = lk.front_slope = lk.rear_intercept_n = lk.rear_slope = BC_NAN;
+			lk.meet_front_n = ok ? ip.front_force_n : BC_NAN;
+			lk.meet_rear_n = ok ? ip.rear_force_n : BC_NAN;
+			bc_out_bool(d, row, "falling_load", "falling load", falling);
+		}
 		bc_out_num(d, row, "front_intercept", "front Ff(0)", BC_Q_FORCE, 1, lk.front_intercept_n);
 		bc_out_num(d, row, "front_slope", "front dFf/dFr", BC_Q_NONE, 4, lk.front_slope);
 		bc_out_num(d, row, "rear_intercept", "rear Ff(0)", BC_Q_FORCE, 1, lk.rear_intercept_n);
@@ -179,9 +191,20 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 			if (bc_efficiency_at_mu(bc_vehicle_at_load(v, ld0, &vtmp), ld, mu, &mp) != BC_OK)
 				for (j = 0; j < v->naxles; j++)
 					mp.lock_pressure_pa[j] = mp.efficiency_axle[j] = BC_NAN;
-			for (j = 0; j < v->naxles; j++)
-				lz[j] = at_speed ? mp.efficiency_axle[j] * mu * n_total / bc_load_weight(ld)
-						 : mp.efficiency_axle[j] * mu;
+			if (v->friction.has_load) {
+				/* the efficiency is X at the lock over X at the ideal point */
+				struct bc_ideal_point ip;
+				bool falling;
+				double xi = bc_ideal_on_mu(v, ld, mu, &ip, &falling) == BC_OK
+						    ? ip.front_force_n + ip.rear_force_n : BC_NAN;
+
+				for (j = 0; j < v->naxles; j++)
+					lz[j] = mp.efficiency_axle[j] * xi / bc_load_weight(ld);
+			} else {
+				for (j = 0; j < v->naxles; j++)
+					lz[j] = at_speed ? mp.efficiency_axle[j] * mu * n_total / bc_load_weight(ld)
+							 : mp.efficiency_axle[j] * mu;
+			}
 			bc_cli_axle_table(c, row, keys, q, 2, vals);
 		}
 	}

@@ -135,10 +135,12 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 			bc_out_num(d, dr, "wheel_torque", "wheel torque", BC_Q_TORQUE, 1, bc_driveline_wheel_torque(v, k + 1));
 		}
 	}
-	if (v->friction.nspeed > 0 || v->friction.has_slope) {
-		struct bc_onode *fo = bc_out_obj(d, r, "friction", "Tyre friction factor against speed");
+	if (v->friction.nspeed > 0 || v->friction.has_slope || v->friction.has_load) {
+		struct bc_onode *fo = bc_out_obj(d, r, "friction", "Tyre friction factors against speed and load");
 
-		if (v->friction.has_slope) {
+		if (!v->friction.nspeed && !v->friction.has_slope) {
+			bc_out_str(d, fo, "speed_table", "factor by speed", NULL);
+		} else if (v->friction.has_slope) {
 			bc_out_num(d, fo, "speed_slope", "slope [s/m]", BC_Q_NONE, 6, v->friction.slope_spm);
 		} else {
 			struct bc_onode *tab = bc_out_arr(d, fo, "speed_table", "factor by speed");
@@ -151,9 +153,16 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 				bc_out_num(d, fr, "factor", "factor", BC_Q_NONE, 4, v->friction.factor[k]);
 			}
 		}
-		bc_out_str(d, fo, "reference_load", "reference load", NULL);
-		bc_out_str(d, fo, "sensitivity", "load sensitivity", NULL);
-		bc_out_str(d, fo, "peak_load", "peak load per tyre", NULL);
+		if (v->friction.has_load) {
+			bc_out_num(d, fo, "reference_load", "reference load per tyre", BC_Q_FORCE, 1, v->friction.ref_load_n);
+			bc_out_num(d, fo, "sensitivity", "load sensitivity", BC_Q_NONE, 6, v->friction.sensitivity);
+			bc_out_num(d, fo, "peak_load", "peak load per tyre", BC_Q_FORCE, 1,
+				   v->friction.sensitivity < 0 ? bc_friction_peak_load(&v->friction) : BC_NAN);
+		} else {
+			bc_out_str(d, fo, "reference_load", "reference load", NULL);
+			bc_out_str(d, fo, "sensitivity", "load sensitivity", NULL);
+			bc_out_str(d, fo, "peak_load", "peak load per tyre", NULL);
+		}
 	}
 
 	arr = bc_out_arr(d, r, "loads", "Load conditions");

@@ -212,7 +212,11 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 		}
 		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK ||
 		    bc_unlocked_application(v, ld, mu, a->p_max, a->p_max_by, &app) != BC_OK) {
-			bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g", a->value);
+			if (mp.falling_load)
+				bc_err_set(&c->e, "--mu: on mu %g at %.2f km/h an axle would lock beyond the peak of mu N "
+					   "(friction.load): mu N falls with load there", a->value, a->speed * 3.6);
+			else
+				bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g", a->value);
 			return -1;
 		}
 		if (app.capped) {
@@ -540,7 +544,8 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 		return BC_EXIT_USAGE;
 	}
 	if (st == BC_ENOROOT && a.surface_at_speed) {
-		bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g at %.2f km/h", a.value, a.speed * 3.6);
+		bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g at %.2f km/h%s", a.value, a.speed * 3.6,
+			   v->friction.has_load ? " (or an axle would lock beyond the peak of mu N: friction.load)" : "");
 		return BC_EXIT_USAGE;
 	}
 	if (st != BC_OK) {

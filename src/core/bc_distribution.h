@@ -35,6 +35,14 @@ struct bc_ideal_point {
 	double coupling_h_n[BC_MAX_UNITS], coupling_v_n[BC_MAX_UNITS]; /* a combination's (SPEC 4.15) */
 };
 enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld, double z, struct bc_ideal_point *out);
+/* The ideal point on mu: every axle at its lock limit (mu N_j at constant
+ * friction, the ideal at z = mu (W + F_L) / W; with a load sensitivity
+ * mu ((1 - s) N_j + s N_j^2 / (n_j N_ref)), the quadratic in X solved
+ * exactly, SPEC 4.17). falling: a tyre beyond the peak load there (the
+ * point is still filled). BC_ENOROOT: no such point; BC_ELIFTOFF past
+ * lift-off; BC_EINVAL with in-group transfer and a sensitivity (not built). */
+enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *ld, double mu,
+			      struct bc_ideal_point *out, bool *falling);
 
 /* Installed front share when both axles' forces are proportional to pressure
  * through the origin (no push-out difference, no valve acting); NaN otherwise.
@@ -80,6 +88,9 @@ struct bc_mu_point {
 	double z_max;                       /* X / W at the first lock: efficiency * mu at rest */
 	int limiting;                       /* the axle that locks first */
 	bool rear_liftoff;                  /* no lock before the second support lifts off */
+	/* SPEC 4.17's load sensitivity: an axle's lock, or the ideal point, puts
+	 * its tyres beyond the peak of mu N (every lock value then NaN) */
+	bool falling_load;
 };
 /* The axle of support s that locks first on the point's mu (-1: none of its
  * axles locks), and its efficiency and lock pressure (NaN then): a lone

@@ -25,7 +25,8 @@ enum bc_param_id {
 	BC_P_UNIT_CG,       /* a combination's unit CG height: index load * BC_MAX_UNITS + unit */
 	/* SPEC 4.17: the balance bar's share and bores, the downforce's split,
 	 * value and the drag height */
-	BC_P_BAR_SHARE, BC_P_BAR_FRONT_MC, BC_P_BAR_REAR_MC, BC_P_AERO_BALANCE, BC_P_DOWNFORCE, BC_P_DRAG_HEIGHT
+	BC_P_BAR_SHARE, BC_P_BAR_FRONT_MC, BC_P_BAR_REAR_MC, BC_P_AERO_BALANCE, BC_P_DOWNFORCE, BC_P_DRAG_HEIGHT,
+	BC_P_FRICTION_SENS
 };
 enum bc_dist { BC_DIST_NORMAL = 0, BC_DIST_UNIFORM };
 struct bc_tolerance {

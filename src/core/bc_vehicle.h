@@ -250,7 +250,18 @@ struct bc_friction {
 	double speed_mps[BC_MAX_FRICTION_ROWS], factor[BC_MAX_FRICTION_ROWS];
 	bool has_slope;
 	double slope_spm;                   /* s/m */
+	/* against load: f_N = 1 + s (N_tyre / N_ref - 1), axle j's lock limit
+	 * mu (1 - s) N + mu s N^2 / (n_j N_ref); s in (-1, 0] */
+	bool has_load;
+	double ref_load_n, sensitivity;
+	int tyres[BC_MAX_AXLES];            /* n_j (the file's `tyres`, default 2) */
 };
+/* The tyre load beyond which mu N falls with load: N_ref (1 - s) / (-2 s)
+ * (inf with s = 0). */
+static inline double bc_friction_peak_load(const struct bc_friction *f)
+{
+	return f->sensitivity < 0 ? f->ref_load_n * (1 - f->sensitivity) / (-2 * f->sensitivity) : (double)INFINITY;
+}
 
 /* The driveline's engine braking (SPEC 4.17, Gillespie ch. 3 "Driveline
  * Drag"): with gear N engaged above the declutch speed the wheels carry

@@ -491,7 +491,9 @@ static inline enum bc_status pl_root(const struct bc_curve *cv, const double *y,
  * lone axles Gillespie 3-27, 3-28) as y - mu A at each break. */
 struct curve_load {
 	const struct bc_curve *cv;
+	const struct bc_load *ld;
 	double inv_w, z_lift;
+	bool sens;        /* the friction falls with load (SPEC 4.17) */
 	bool lifted;      /* a load at a speed with downforce (SPEC 4.17) */
 	double w_over_n;  /* W / (W + F_L): the efficiency is X / (mu (W + F_L)) */
 	double A[BC_MAX_AXLES][BC_CURVE_MAX];
@@ -570,6 +572,8 @@ static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, co
 	int k, j;
 
 	cl->cv = cv;
+	cl->ld = ld;
+	cl->sens = v->friction.has_load;
 	cl->inv_w = 1 / bc_load_weight(ld);
 	cl->lifted = fabs(ld->lift_n) > 0;
 	cl->w_over_n = bc_load_weight(ld) / (bc_load_weight(ld) + ld->lift_n);
@@ -605,8 +609,82 @@ static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, co
 	}
 }
 
-/* The lock of one axle and the total force there. */
-static inline enum bc_status curve_lock(const struct curve_load *cl, int axle, double mu, double *pa, double *x)
+/* The smallest u in [0, umax] with c0 + c1 u + c2 u^2 >= 0, c0 < 0. */
+static bool quad_first_root(double c0, double c1, double c2, double umax, double *u)
+{
+	double disc, q, r1, r2, r;
+
+	if (!(fabs(c2) > 0)) {
+		if (!(c1 > 0))
+			return false;
+		r = -c0 / c1;
+		if (!(r <= umax))
+			return false;
+		*u = r;
+		return true;
+	}
+	disc = c1 * c1 - 4 * c2 * c0;
+	if (!(disc >= 0))
+		return false;
+	q = -0.5 * (c1 + (c1 >= 0 ? sqrt(disc) : -sqrt(disc)));
+	r1 = q / c2;
+	r2 = fabs(q) > 0 ? c0 / q : BC_INF;
+	if (r1 > r2) {
+		r = r1;
+		r1 = r2;
+		r2 = r;
+	}
+	r = r1 >= 0 ? r1 : r2;
+	if (!(r >= 0) || !(r <= umax))
+		return false;
+	*u = r;
+	return true;
+}
+
+/* pl_root with a load sensitivity (SPEC 4.17): the lock condition y = mu
+ * (a A + b A^2) is quadratic on each segment; its first root, and the
+ * axle's load there. */
+static enum bc_status pl_root_q(const struct bc_curve *cv, const double *y, const double *A, double mu, double a,
+				double b, double *pa, double *load)
+{
+	int n = cv->n, k;
+
+	if (y[0] - mu * (a * A[0] + b * A[0] * A[0]) >= 0) {
+		*pa = 0.0;
+		*load = A[0];
+		return BC_OK;
+	}
+	for (k = 0; k < n; k++) {
+		double dy = y[k + 1] - y[k], dA = A[k + 1] - A[k], u;
+		double c2 = -mu * b * dA * dA, c1 = dy - mu * a * dA - 2 * mu * b * A[k] * dA;
+		double c0 = y[k] - mu * (a * A[k] + b * A[k] * A[k]);
+
+		if (quad_first_root(c0, c1, c2, k + 1 == n ? BC_INF : 1.0, &u)) {
+			double x = cv->p[k] + (cv->p[k + 1] - cv->p[k]) * u;
+
+			if (!isfinite(x))
+				return BC_ENOROOT;
+			*pa = x;
+			*load = A[k] + dA * u;
+			return BC_OK;
+		}
+	}
+	return BC_ENOROOT;
+}
+
+/* Axle j's lock-limit coefficients: mu (a N + b N^2). */
+static inline void load_coeffs(const struct bc_vehicle *v, int j, double *a, double *b)
+{
+	double s = v->friction.sensitivity;
+
+	*a = 1 - s;
+	*b = s / (v->friction.tyres[j] * v->friction.ref_load_n);
+}
+
+/* The lock of one axle and the total force there; with a load sensitivity
+ * falling (when given) says whether its tyres are past the peak there. */
+static inline enum bc_status curve_lock_f(const struct curve_load *cl, int axle, double mu, double *pa, double *x,
+					  bool *falling)
 {
 	const struct bc_curve *cv = cl->cv;
 	double f[BC_MAX_AXLES];
@@ -614,7 +692,16 @@ static inline enum bc_status curve_lock(const struct curve_load *cl, int axle, d
 
 	if (!(mu >= 0) || axle < 0 || axle >= cv->naxles)
 		return BC_EINVAL;
-	st = pl_root(cv, cv->f[axle], cl->A[axle], mu, pa);
+	if (cl->sens) {
+		double a, b, load;
+
+		load_coeffs(cv->v, axle, &a, &b);
+		st = pl_root_q(cv, cv->f[axle], cl->A[axle], mu, a, b, pa, &load);
+		if (st == BC_OK && falling)
+			*falling = load / cv->v->friction.tyres[axle] > bc_friction_peak_load(&cv->v->friction);
+	} else {
+		st = pl_root(cv, cv->f[axle], cl->A[axle], mu, pa);
+	}
 	if (st != BC_OK)
 		return st;
 	*x = curve_forces(cv, *pa, f);
@@ -623,6 +710,11 @@ static inline enum bc_status curve_lock(const struct curve_load *cl, int axle, d
 	if (mu > 0 && !(f[axle] > 0))
 		return BC_ENOROOT;
 	return BC_OK;
+}
+
+static inline enum bc_status curve_lock(const struct curve_load *cl, int axle, double mu, double *pa, double *x)
+{
+	return curve_lock_f(cl, axle, mu, pa, x, NULL);
 }
 
 enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc_load *ld, int axle,
@@ -634,7 +726,7 @@ enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc
 
 	if (!(mu >= 0) || axle < 0 || axle >= cv->naxles)
 		return BC_EINVAL;
-	if (bc_is_combination(cv->v)) {
+	if (bc_is_combination(cv->v) || cv->v->friction.has_load) {
 		struct curve_load cl;
 		double x;
 
@@ -682,6 +774,67 @@ enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_l
 	return bc_curve_efficiency_at_mu(&cv, ld, mu, out);
 }
 
+/* efficiency_at with a load sensitivity (SPEC 4.17): an axle's efficiency is
+ * X at its own lock over X at the ideal point, where every axle is at its
+ * limit; any of them past the peak load makes the point null. */
+static enum bc_status efficiency_at_sens(const struct curve_load *cl, double mu, struct bc_mu_point *out)
+{
+	struct bc_ideal_point ip;
+	bool falling = false, beyond_liftoff = false;
+	double xi = BC_NAN, zlim = 0;
+	int i, lim = -1;
+
+	out->mu = mu;
+	out->rear_liftoff = false;
+	out->falling_load = false;
+	if (bc_ideal_on_mu(cl->cv->v, cl->ld, mu, &ip, &falling) == BC_OK)
+		xi = (ip.front_force_n + ip.rear_force_n);
+	for (i = 0; i < cl->cv->naxles; i++) {
+		double pa, x, z;
+		bool f = false;
+
+		out->lock_pressure_pa[i] = BC_NAN;
+		out->efficiency_axle[i] = BC_NAN;
+		if (curve_lock_f(cl, i, mu, &pa, &x, &f) != BC_OK)
+			continue;
+		z = x * cl->inv_w;
+		if (z >= cl->z_lift) {
+			beyond_liftoff = true;
+			continue;
+		}
+		falling |= f;
+		out->lock_pressure_pa[i] = pa;
+		out->efficiency_axle[i] = x / xi;
+		if (lim < 0 || x < zlim / cl->inv_w) {
+			lim = i;
+			zlim = z;
+		}
+	}
+	out->limiting = lim < 0 ? 0 : lim;
+	if (falling || !isfinite(xi)) {
+		for (i = 0; i < cl->cv->naxles; i++)
+			out->lock_pressure_pa[i] = out->efficiency_axle[i] = BC_NAN;
+		out->falling_load = falling;
+		out->efficiency = out->z_max = BC_NAN;
+		out->limiting = 0;
+		return BC_ENOROOT;
+	}
+	if (lim < 0) {
+		if (beyond_liftoff) {
+			out->rear_liftoff = true;
+			out->limiting = cl->cv->naxles - 1;
+			out->z_max = cl->z_lift;
+			out->efficiency = cl->z_lift / cl->inv_w / xi;
+			return BC_OK;
+		}
+		out->efficiency = out->z_max = BC_NAN;
+		return BC_ENOROOT;
+	}
+	out->efficiency = out->efficiency_axle[lim];
+	out->z_max = zlim;
+	return BC_OK;
+}
+
 static enum bc_status efficiency_at(const struct curve_load *cl, double mu, struct bc_mu_point *out)
 {
 	double z_lift = cl->z_lift;
@@ -689,8 +842,11 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 	double zlim = 0;
 	int i, lim = -1;
 
+	if (cl->sens)
+		return efficiency_at_sens(cl, mu, out);
 	out->mu = mu;
 	out->rear_liftoff = false;
+	out->falling_load = false;
 	for (i = 0; i < cl->cv->naxles; i++) {
 		double pa, x, z;
 
@@ -792,6 +948,18 @@ void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, co
 	int i;
 
 	curve_load_init(&cl, cv, ld);
+	if (cl.sens) {
+		/* the load sensitivity's efficiency needs each point's ideal X */
+		for (j = 0; j < n; j++) {
+			struct bc_mu_point p;
+			bool ok = efficiency_at_sens(&cl, mu[j], &p) == BC_OK;
+
+			efficiency[j] = ok ? p.efficiency : BC_NAN;
+			z_max[j] = ok ? p.z_max : BC_NAN;
+			rear_first[j] = ok && !p.rear_liftoff && bc_axle_side(v, p.limiting) == 1 ? 1 : 0;
+		}
+		return;
+	}
 	for (j = 0; j < n; j++) {
 		double zl = 0, m = mu[j];
 		bool beyond = false;
@@ -854,4 +1022,62 @@ double bc_pressure_both_locked(const struct bc_vehicle *v, const struct bc_load 
 		if (bc_lock_pressure(v, ld, j, 1.0, &pj) == BC_OK && !(pj <= p))
 			p = pj;
 	return p;
+}
+
+enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *ld, double mu,
+			      struct bc_ideal_point *out, bool *falling)
+{
+	double w = bc_load_weight(ld), hl = ld->h_m / v->wheelbase_m, c2 = 0, c1 = -1, c0 = 0, disc, x, q;
+	double p[BC_MAX_AXLES], g[BC_MAX_AXLES], peak = bc_friction_peak_load(&v->friction);
+	int j;
+
+	*falling = false;
+	if (!v->friction.has_load)
+		return bc_ideal_at(v, ld, mu * (w + ld->lift_n) / w, out);
+	if (bc_is_combination(v) || fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0)
+		return BC_EINVAL;
+	/* N_j = p_j + g_j X: share_j (W_s +- (h/L) X); sum_j mu (a N_j + b_j
+	 * N_j^2) = X is c2 X^2 + c1 X + c0 = 0 */
+	for (j = 0; j < v->naxles; j++) {
+		const struct bc_axle *ax = &v->axle[j];
+		double a, b;
+
+		load_coeffs(v, j, &a, &b);
+		p[j] = ax->share * ld->static_n[ax->support];
+		g[j] = (ax->support == 0 ? 1 : -1) * ax->share * hl;
+		c2 += mu * b * g[j] * g[j];
+		c1 += mu * (a * g[j] + 2 * b * p[j] * g[j]);
+		c0 += mu * (a * p[j] + b * p[j] * p[j]);
+	}
+	/* the root that is -c0/c1 as c2 -> 0 (constant friction) */
+	disc = c1 * c1 - 4 * c2 * c0;
+	if (!(disc >= 0) || !(c0 > 0))
+		return BC_ENOROOT;
+	q = -0.5 * (c1 - sqrt(disc)); /* c1 < 0 for a physical point */
+	x = fabs(q) > 0 ? c0 / q : BC_NAN;
+	if (!(x > 0) || !isfinite(x))
+		return BC_ENOROOT;
+	out->z = x / w;
+	out->front_load_n = out->rear_load_n = out->front_force_n = out->rear_force_n = 0;
+	for (j = 0; j < v->naxles; j++) {
+		double a, b, n = p[j] + g[j] * x;
+
+		load_coeffs(v, j, &a, &b);
+		out->axle_load_n[j] = n;
+		out->axle_force_n[j] = mu * (a * n + b * n * n);
+		if (v->axle[j].support == 0) {
+			out->front_load_n += n;
+			out->front_force_n += out->axle_force_n[j];
+		} else {
+			out->rear_load_n += n;
+			out->rear_force_n += out->axle_force_n[j];
+		}
+		if (n / v->friction.tyres[j] > peak)
+			*falling = true;
+	}
+	out->front_share = out->front_force_n / x;
+	for (j = 0; j < v->naxles; j++)
+		if (!(out->axle_load_n[j] > 0))
+			return BC_ELIFTOFF;
+	return BC_OK;
 }

@@ -128,6 +128,7 @@ static double *param_ptr(struct bc_vehicle *v, struct bc_load *loads, double *fr
 	case BC_P_AERO_BALANCE: return &v->aero.balance;
 	case BC_P_DOWNFORCE: return &v->aero.df_value;
 	case BC_P_DRAG_HEIGHT: return &v->aero.drag_height_m;
+	case BC_P_FRICTION_SENS: return &v->friction.sensitivity;
 	}
 	return &v->wheelbase_m;
 }
@@ -261,6 +262,17 @@ enum bc_status bc_mc_sample_again(const struct bc_mc_model *m, uint64_t sample, 
 
 		v->aero.lift_k[0] = v->aero.balance * kk;
 		v->aero.lift_k[1] = kk - v->aero.lift_k[0];
+	}
+	if (v->friction.has_load) {
+		/* no static tyre load past the peak of mu N (SPEC 4.17) */
+		double peak = bc_friction_peak_load(&v->friction), an[BC_MAX_AXLES];
+
+		for (k = 0; k < n; k++) {
+			bc_static_axle_loads(v, &loads[k], an);
+			for (i = 0; i < v->naxles; i++)
+				if (an[i] / v->friction.tyres[i] > peak)
+					return BC_EINVAL;
+		}
 	}
 	if (transfer_moved && bc_is_combination(v))
 		bc_units_transfer(v);

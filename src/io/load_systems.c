@@ -424,9 +424,29 @@ int bc_ld_load_friction(const struct bc_ynode *root, struct bc_vehicle_doc *d, s
 	if (bc_ld_check_keys(n, "friction", keys, NKEYS(keys), e))
 		return -1;
 	if (bc_ytree_get(n, "load")) {
-		bc_err_at(e, &bc_ytree_get(n, "load")->key_pos,
-			  "friction.load: the load sensitivity of SPEC 4.17 is not built in this version");
-		return -1;
+		static const char *const lkeys[] = { "reference_load", "sensitivity" };
+		const struct bc_ynode *l, *sn;
+
+		if (bc_ld_get_map(n, "load", &l, e) || bc_ld_check_keys(l, "friction.load", lkeys, NKEYS(lkeys), e) ||
+		    bc_ld_get_qty(l, "friction.load", "reference_load", BC_DIM_FORCE, BC_QF_MASS_AS_WEIGHT, R_POS, true, 0,
+				  &f->ref_load_n, e) ||
+		    bc_ld_get_qty(l, "friction.load", "sensitivity", BC_DIM_NONE, 0, R_ANY, true, 0, &f->sensitivity, e))
+			return -1;
+		sn = bc_ytree_get(l, "sensitivity");
+		if (!(f->sensitivity <= 0) || !(f->sensitivity > -1)) {
+			bc_err_at(e, &sn->pos, "friction.load.sensitivity: a fall with load, in (-1, 0] (got '%s')", sn->value);
+			return -1;
+		}
+		if (d->units_form && d->v.nunits > 1) {
+			bc_err_at(e, &l->pos, "friction.load: a combination's load sensitivity is not modelled");
+			return -1;
+		}
+		if (fabs(d->v.support_k_m[0]) > 0 || fabs(d->v.support_k_m[1]) > 0) {
+			bc_err_at(e, &l->pos, "friction.load: a load sensitivity with in-group load transfer is not "
+				  "built (its ideal point is no longer one quadratic)");
+			return -1;
+		}
+		f->has_load = true;
 	}
 	if (bc_ld_get_map(n, "speed", &sp, e))
 		return -1;
@@ -666,5 +686,31 @@ int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, 
 		return -1;
 	}
 	dl->present = true;
+	return 0;
+}
+
+/* friction.load: every axle's tyres and no static tyre load beyond the peak
+ * of mu N (SPEC 4.17), after the loads and the tyres are read. */
+int bc_ld_check_peak_load(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	struct bc_vehicle *v = &d->v;
+	const struct bc_ynode *l = bc_ytree_get(bc_ytree_get(root, "friction"), "load");
+	double peak = bc_friction_peak_load(&v->friction), n[BC_MAX_AXLES];
+	size_t k;
+	int j;
+
+	for (j = 0; j < v->naxles; j++)
+		v->friction.tyres[j] = d->sim.tyres[j] > 0 ? d->sim.tyres[j] : 2;
+	for (k = 0; k < v->nloads; k++) {
+		bc_static_axle_loads(v, &v->loads[k], n);
+		for (j = 0; j < v->naxles; j++)
+			if (n[j] / v->friction.tyres[j] > peak) {
+				bc_err_at(e, &l->pos,
+					  "friction.load: load '%s' puts %.1f N on each tyre of axle '%s', beyond the "
+					  "peak of mu N at %.1f N (N_ref (1 - s) / (-2 s)): mu N would fall with load",
+					  v->loads[k].name, n[j] / v->friction.tyres[j], v->axle[j].name, peak);
+				return -1;
+			}
+	}
 	return 0;
 }

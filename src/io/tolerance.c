@@ -55,6 +55,7 @@ static const struct tol_key aero_keys[] = {
 };
 static const struct tol_key downforce_force_key = { "force", BC_P_DOWNFORCE, &BC_DIM_FORCE, 0, -BC_INF, BC_INF,
 						    true, true, 1 };
+static const struct tol_key sens_key = { "sensitivity", BC_P_FRICTION_SENS, &BC_DIM_NONE, 0, -1, 0, true, false, 1 };
 static const struct tol_key bar_keys[] = {
 	{ "front_share", BC_P_BAR_SHARE, &BC_DIM_NONE, 0, 0, 1, true, true, 1 },
 	{ "front_master_cylinder_diameter", BC_P_BAR_FRONT_MC, &BC_DIM_LENGTH, 0, POS_, 1 },
@@ -72,7 +73,7 @@ const char bc_tolerance_paths[] =
 	"brakes.AXLE.{gain|pad_friction|piston_diameter|effective_radius|brake_factor|pushout_pressure}, "
 	"brakes.AXLE.shoes.{actuation_arm|normal_arm|friction_arm|lining_friction}, "
 	"proportioning.{knee|slope|cut_in}, aero.{balance|drag_height|downforce_coefficient|downforce_factor}, "
-	"aero.downforce.force, hydraulics.balance_bar.{front_share|front_master_cylinder_diameter|"
+	"aero.downforce.force, friction.load.sensitivity, hydraulics.balance_bar.{front_share|front_master_cylinder_diameter|"
 	"rear_master_cylinder_diameter}; in the axles form axles.NAME.brakes.{...} and "
 	"axles.NAME.brakes.shoes.{...} as brakes.AXLE, axles.NAME.tire_radius, groups.NAME.load_transfer; in a "
 	"combination the same under units.UNIT. and loads.NAME.UNIT.cg_height";
@@ -192,6 +193,9 @@ static int resolve_path(const struct bc_vehicle_doc *d, const char *path, const 
 	else if (np == 3 && strcmp(part[0], "aero") == 0 && strcmp(part[1], "downforce") == 0 &&
 		 strcmp(part[2], "force") == 0)
 		*key = &downforce_force_key;
+	else if (np == 3 && strcmp(part[0], "friction") == 0 && strcmp(part[1], "load") == 0 &&
+		 strcmp(part[2], "sensitivity") == 0)
+		*key = &sens_key;
 	else if (np == 3 && strcmp(part[0], "hydraulics") == 0 && strcmp(part[1], "balance_bar") == 0)
 		*key = find_key(bar_keys, N(bar_keys), part[2]);
 	else if (np == 3 && strcmp(part[0], "loads") == 0) {

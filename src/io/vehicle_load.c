@@ -68,6 +68,8 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 	    (d->axles_form && bc_ld_load_axle_extras(root, d, e)) ||
 	    bc_ld_load_air(root, d, e) || bc_ld_check_chambers(root, d, e))
 		return -1;
+	if (v->friction.has_load && bc_ld_check_peak_load(root, d, e))
+		return -1;
 	/* the knee in force: the default load's (the command line selects another) */
 	if (v->valve.present && v->nloads > 0)
 		v->valve.knee_pa = bc_valve_knee_at(v, &v->loads[0]);

@@ -43,6 +43,7 @@ int bc_ld_check_chambers(const struct bc_ynode *root, const struct bc_vehicle_do
 int bc_ld_load_hydraulics(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_rolling(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
+int bc_ld_check_peak_load(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_friction(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_retarder(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);

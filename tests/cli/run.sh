@@ -2030,5 +2030,50 @@ awk -v k="$($JGET "$T/sg.json" summary.energy_kinetic_lost)" -v b="$($JGET "$T/s
 	-v e="$($JGET "$T/sg.json" summary.energy_driveline)" \
 	'BEGIN { d = k - (b + s + a + r + g + e); if (d < 0) d = -d; exit !(e > 0 && d <= 1e-6 * k) }' && ok ||
 	bad "simulate --gear: energy balance"
+# ---- SPEC 4.17: friction falling with load ----
+# MIT FSAE's tyre fit as the load sensitivity (tests/cli/data/mit-fsae.yaml):
+# the ideal point on mu 1.5301115, both axles at their limits, loads
+# 2506.874 / 827.387 N, forces 3567.967 / 1470.493 N, 14.8190 m/s^2, front
+# share 0.708146 [2507.655/827.745, 3568.666/1471.066 N, 14.823 with 9.81];
+# by hand: N_f = 1667.13 + X/6, X = F(N_f) + F(N_r) with F(N) = 1.9516687 N -
+# 2.10778635e-4 N^2 per axle, a quadratic in X (a bisection in awk agrees)
+run_json "sens ideal" "$T/si.json" bias $MIT --mu 1.5301115 --speed 0km/h
+jcheck "sens ideal N_f" "$T/si.json" rows.0.axles.0.load 2506.874 0.002
+jcheck "sens ideal N_r" "$T/si.json" rows.0.axles.1.load 827.387 0.002
+jcheck "sens ideal F_f" "$T/si.json" rows.0.axles.0.force 3567.967 0.002
+jcheck "sens ideal F_r" "$T/si.json" rows.0.axles.1.force 1470.493 0.002
+jcheck "sens ideal decel" "$T/si.json" rows.0.deceleration 14.8190 0.0001
+jcheck "sens ideal share" "$T/si.json" rows.0.ideal_front_share 0.708146 1e-6
+jcheck "sens bar rear share" "$T/si.json" rows.0.bar_front_share 0.486601 1e-6   # rear 0.513399 [0.513]
+jstr "sens falling" "$T/si.json" rows.0.falling_load false
+run_json "sens show" "$T/ss.json" show $MIT
+jcheck "sens peak load" "$T/ss.json" friction.peak_load 2314.83 0.01
+# the ideal point of ideal --mu is the same point; its lines are curves (null)
+run_json "sens lockup" "$T/sl.json" ideal $MIT --mu 1.5301115
+jcheck "sens lockup meet" "$T/sl.json" lockup.0.meet_front_force 3567.967 0.002
+jstr "sens lockup curves" "$T/sl.json" lockup.0.front_intercept null
+# a sensitivity of 0 is constant friction (1e-9)
+bc efficiency $MIT --vs-mu --set 'friction={speed: {table: [[0 km/h, 1]]}}' -f json >"$T/s0.json"
+run_json "sens zero" "$T/s1.json" efficiency $MIT --vs-mu --set 'friction={load: {reference_load: 1000 N, sensitivity: 0}}'
+for k in rows.3.efficiency rows.7.z_max rows.9.lock_pressure_rear rows.5.axles.0.efficiency; do
+	x=$($JGET "$T/s0.json" $k)
+	jcheck "sens zero $k" "$T/s1.json" $k "$x" "$(awk -v x="$x" 'BEGIN { print (x < 0 ? -x : x) * 1e-9 }')"
+done
+# every row's efficiency is at most 1: the ideal point is the most the tyres give
+run_json "sens efficiency" "$T/se.json" efficiency $MIT --vs-mu --mu-max 2 --mu-step 0.1
+n=0; badeta=0
+while e=$($JGET "$T/se.json" rows.$n.efficiency 2>/dev/null); do
+	awk -v e="$e" 'BEGIN { exit !(e == "null" || e <= 1 + 1e-12) }' || badeta=1
+	n=$((n + 1))
+done
+[ $n -eq 20 ] && [ $badeta -eq 0 ] && ok || bad "sensitivity: efficiency above 1 ($n rows)"
+# past the peak load the rows are null with falling_load, one warning, the sweep goes on
+FALL='friction={load: {reference_load: 700 N, sensitivity: -0.5}}'
+bc efficiency $MIT --vs-mu --mu-max 2 --mu-step 0.1 --set "$FALL" -f json >"$T/sf.json" 2>"$T/err"
+[ "$(grep -c 'beyond the peak' "$T/err")" -eq 1 ] && ok || bad "falling load: one warning: $(cat "$T/err")"
+jstr "falling first rows" "$T/sf.json" rows.0.falling_load false
+jstr "falling last row" "$T/sf.json" rows.19.falling_load true
+jstr "falling last row null" "$T/sf.json" rows.19.efficiency null
+expect_usage "falling stop" "peak of mu N" stop $MIT --speed 60km/h --mu 2 --set "$FALL"
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -1,9 +1,0 @@
-brakecalc: 1
-wheelbase: 1.525 m
-tire_radius: 0.235 m
-loads:
-  race: { mass: 275 kg, front_fraction: 0.47, cg_height: 0.245 m }
-brakes:
-  front: { gain: 200 N*m/MPa }
-  rear: { gain: 50 N*m/MPa }
-friction: { load: { reference_load: 1000 N, sensitivity: -0.1 } }
