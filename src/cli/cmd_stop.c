@@ -212,7 +212,7 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 		}
 		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK ||
 		    bc_unlocked_application(v, ld, mu, a->p_max, a->p_max_by, &app) != BC_OK) {
-			if (mp.falling_load)
+			if (a->value > 0 && mp.falling_load)
 				bc_err_set(&c->e, "--mu: on mu %g at %.2f km/h an axle would lock beyond the peak of mu N "
 					   "(friction.load): mu N falls with load there", a->value, a->speed * 3.6);
 			else

@@ -28,13 +28,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static const char *const subs[] = { "show", "stop", "ideal", "efficiency", "proportion", "booster",
 					    "size", "help", "stpo", "retarder", "check", "diagram", "simulate",
-					    "air" };
+					    "air", "bias" };
 	static const char *const files[] = { "vehicles/gillespie-car.yaml", "vehicles/surrey-fwd-car.yaml",
 					     "vehicles/mining-truck.yaml", "vehicles/gillespie-light-truck.yaml",
 					     "tests/proportion/no-valve-passes.yaml", "vehicles/truck-6x4.yaml",
 					     "vehicles/truck-4x2.yaml", "tests/cli/data/five-axle.yaml",
 					     "vehicles/tractor-semitrailer-3s2.yaml", "vehicles/car-caravan.yaml",
-					     "tests/cli/data/truck-drawbar.yaml" };
+					     "tests/cli/data/truck-drawbar.yaml", "vehicles/polito-fsae.yaml",
+					     "tests/cli/data/mit-fsae.yaml" };
 	static const char *const fmts[] = { "table", "csv", "json" };
 	char *argv[72], *buf, *p, *outbuf = NULL;
 	size_t outlen = 0;

@@ -98,7 +98,8 @@ static void limits(const struct bc_vehicle *v, const struct bc_load *ld)
 		 * at 1e17 Pa, found by this target) */
 		if (bc_unlocked_application(v, ld, mu, p_max, by, &ap) != BC_OK || !(ap.pa < 1e10))
 			continue;
-		if (!(ap.pa <= p_max) || !(ap.z <= mu * (1 + 1e-9) + 1e-12))
+		if (!(ap.pa <= p_max) ||
+		    !(ap.z <= mu * (v->friction.has_load ? 1 - v->friction.sensitivity : 1) * (1 + 1e-9) + 1e-12))
 			abort();
 		{
 			/* SPEC 4.14 on N axles: no axle above its lock line, the
@@ -112,8 +113,13 @@ static void limits(const struct bc_vehicle *v, const struct bc_load *ld)
 				 * that rounding times the axle's n G / r (a 4e13 N*m/MPa
 				 * gain makes it 1e-3 N, found by this target) */
 				double tol = 1e-6 + 1e-13 * bc_axle_force_per_pa(&v->axle[i]) * ap.pa;
+				/* the lock line: mu N, or mu f_N N with a load sensitivity */
+				double lim = mu * n[i];
 
-				if (!(ap.force_n[i] <= mu * n[i] * (1 + 1e-9) + tol) || (ap.capped && ap.by[i] != by))
+				if (v->friction.has_load)
+					lim *= 1 + v->friction.sensitivity *
+							   (n[i] / v->friction.tyres[i] / v->friction.ref_load_n - 1);
+				if (!(ap.force_n[i] <= lim * (1 + 1e-9) + tol) || (ap.capped && ap.by[i] != by))
 					abort();
 				sum += n[i];
 			}
@@ -183,6 +189,35 @@ static void combination(const struct bc_vehicle *v, const struct bc_load *ld)
 	}
 }
 
+/* SPEC 4.17 at 40 m/s: the static loads sum to W + F_L, the efficiency
+ * against pressure never passes 1, every axle is at mu at the ideal point
+ * (constant friction). */
+static void at_speed(const struct bc_vehicle *v, const struct bc_load *ld)
+{
+	struct bc_load ldv;
+	struct bc_speed_terms t;
+	struct bc_pressure_point pp;
+	struct bc_ideal_point ip;
+	double n[BC_MAX_AXLES], sum = 0, w = bc_load_weight(ld);
+	bool falling;
+	int j;
+
+	if (bc_load_at_speed(v, ld, 40, &ldv, &t) != BC_OK)
+		return;
+	bc_static_axle_loads(v, &ldv, n);
+	for (j = 0; j < v->naxles; j++)
+		sum += n[j];
+	if (!bc_is_combination(v) && !(fabs(sum - (w + t.lift_total_n)) <= 1e-9 * (w + fabs(t.lift_total_n))))
+		abort();
+	if (bc_efficiency_at_pressure(v, &ldv, 1e6, &pp) == BC_OK && isfinite(pp.efficiency) &&
+	    !(pp.efficiency <= 1 + 1e-9))
+		abort();
+	if (!v->friction.has_load && !bc_is_combination(v) && bc_ideal_on_mu(v, &ldv, 0.8, &ip, &falling) == BC_OK)
+		for (j = 0; j < v->naxles; j++)
+			if (!(fabs(ip.axle_force_n[j] - 0.8 * ip.axle_load_n[j]) <= 1e-9 * (w + fabs(t.lift_total_n))))
+				abort();
+}
+
 static void exercise(const struct bc_vehicle *v)
 {
 	size_t i;
@@ -201,12 +236,19 @@ static void exercise(const struct bc_vehicle *v)
 		if (!(ld->a_m > 0 && ld->b_m > 0 && ld->h_m > 0))
 			abort(); /* the loader resolved the geometry */
 		for (k = 0; k < 5; k++) {
+			/* wheels unlocked: z <= mu (mu (1 - s) at most with a load
+			 * sensitivity: f_N <= 1 - s) */
+			double fmax = v->friction.has_load ? 1 - v->friction.sensitivity : 1;
+
 			mu = 0.1 + 0.3 * k;
-			if (bc_efficiency_at_mu(v, ld, mu, &mp) == BC_OK && !(mp.z_max <= mu * (1 + 1e-9)))
-				abort(); /* wheels unlocked: z <= mu */
+			if (bc_efficiency_at_mu(v, ld, mu, &mp) == BC_OK && !(mp.z_max <= mu * fmax * (1 + 1e-9)))
+				abort();
+			if (mp.falling_load && isfinite(mp.z_max))
+				abort(); /* past the peak load every lock value is null */
 			bc_lockup_lines(v, ld, mu, &lk);
 			bc_ideal_at(v, ld, mu, &ip);
 		}
+		at_speed(v, ld);
 		p = bc_pressure_both_locked(v, ld);
 		if (isfinite(p))
 			bc_efficiency_at_pressure(v, ld, p / 2, &pp);

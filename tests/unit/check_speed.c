@@ -4,7 +4,10 @@
  * sum to W + F_L, the ideal point puts every axle at u = X / (W + F_L),
  * efficiencies never exceed 1, zero speed is the load at rest bit for bit,
  * z_max does not fall with more downforce, and b/L with the drag through
- * the CG gives the ideal share b/L + mu f_v h/L at every speed. */
+ * the CG gives the ideal share b/L + mu f_v h/L at every speed; the
+ * quadrature on known integrals and against stop's closed form, the
+ * driveline by hand, and the load sensitivity's ideal point and efficiency
+ * on random vehicles. */
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -249,6 +252,160 @@ START_TEST(friction_factor_table_and_slope)
 }
 END_TEST
 
+/* int_0^1 x^5 = 1/6, int_0^pi sin = 2, int_0^2 |x - 1| = 1 (a kink in the
+ * middle of a GK15 interval), all to 1e-12 */
+static int quad_test_fn(const void *ctx, double x, double *y)
+{
+	(void)ctx;
+	y[0] = x * x * x * x * x;
+	y[1] = sin(x * BC_PI);
+	y[2] = fabs(2 * x - 1);
+	return 0;
+}
+
+START_TEST(quadrature_by_hand)
+{
+	double q[3];
+
+	ck_assert_int_eq(bc_quad_gk15(quad_test_fn, NULL, 0, 1, 3, 3, 1e-13, q), BC_OK);
+	ck_assert_rel(q[0], 1.0 / 6, 1e-12);
+	ck_assert_rel(q[1], 2 / BC_PI, 1e-12);
+	ck_assert_rel(q[2], 0.5, 1e-12);
+}
+END_TEST
+
+START_TEST(stop_quadrature_is_the_closed_form)
+{
+	/* a constant friction table makes --mu's force follow the speed model
+	 * (the quadrature) though it is constant: the closed form's answer */
+	struct bc_vehicle v;
+	struct bc_load ld;
+	struct bc_stop_in in;
+	struct bc_stop_out a, b;
+	struct bc_application app;
+
+	bc_test_car(&v, &ld, 1.2e-4, 0.5e-4);
+	v.drag_c_kg_per_m = 0.4;
+	v.rolling_resistance = 0.012;
+	memset(&in, 0, sizeof in);
+	in.v0_mps = 35;
+	in.aero = in.rolling = true;
+	bc_stop_front_share(&in, 0.7);
+	ck_assert_int_eq(bc_unlocked_application(&v, &ld, 0.9, BC_INF, BC_LIM_NONE, &app), BC_OK);
+	in.brake_force_n = app.z * bc_load_weight(&ld);
+	ck_assert_int_eq(bc_stop(&v, &ld, &in, &a), BC_OK);
+	ck_assert(!a.quadrature);
+	v.friction.nspeed = 1;
+	v.friction.factor[0] = 1;
+	in.surface_mu = 0.9;
+	in.surface_p_max_pa = BC_INF;
+	ck_assert_int_eq(bc_stop(&v, &ld, &in, &b), BC_OK);
+	ck_assert(b.quadrature);
+	ck_assert_rel(b.distance_m, a.distance_m, 1e-10);
+	ck_assert_rel(b.time_s, a.time_s, 1e-10);
+	/* the energies: brake + rolling + drag = kinetic */
+	ck_assert_rel(b.brake_energy_j + b.rolling_energy_j + b.drag_energy_j, b.kinetic_energy_j, 1e-9);
+	ck_assert_rel(a.brake_energy_j + a.rolling_energy_j + a.drag_energy_j, a.kinetic_energy_j, 1e-9);
+}
+END_TEST
+
+START_TEST(driveline_by_hand)
+{
+	/* T_w = 20 x 1.6 x 3.5 / 0.9 = 124.444 N*m on the rear, F_E = T_w /
+	 * 0.3 = 414.815 N above the declutch speed, 0 at or below it */
+	struct bc_vehicle v;
+	struct bc_load ld;
+	double f[BC_MAX_AXLES];
+
+	bc_test_car(&v, &ld, 1e-4, 1e-4);
+	v.driveline.present = true;
+	v.driveline.split[1] = 1;
+	v.driveline.engine_braking_nm = 20;
+	v.driveline.ngears = 3;
+	v.driveline.gear_ratio[0] = 2.6;
+	v.driveline.gear_ratio[1] = 2.0;
+	v.driveline.gear_ratio[2] = 1.6;
+	v.driveline.final_drive = 3.5;
+	v.driveline.efficiency = 0.9;
+	v.driveline.declutch_mps = 4;
+	ck_assert_rel(bc_driveline_wheel_torque(&v, 3), 20 * 1.6 * 3.5 / 0.9, 1e-15);
+	ck_assert_rel(bc_driveline_forces(&v, 3, 10, f), 20 * 1.6 * 3.5 / 0.9 / 0.3, 1e-15);
+	ck_assert_double_eq(f[0], 0);
+	ck_assert_double_eq(bc_driveline_forces(&v, 3, 4, f), 0);
+	ck_assert(isnan(bc_driveline_wheel_torque(&v, 4)));
+	/* engaged, the installed curve starts at the driveline's force: the
+	 * rear's lock on mu comes at a lower pressure by F_E / (n G / r) */
+	{
+		struct bc_vehicle w = v;
+		double p0, p1;
+
+		bc_driveline_forces(&w, 3, 10, w.drive_n);
+		ck_assert_int_eq(bc_lock_pressure(&v, &ld, 1, 0.8, &p0), BC_OK);
+		ck_assert_int_eq(bc_lock_pressure(&w, &ld, 1, 0.8, &p1), BC_OK);
+		ck_assert(p1 < p0);
+		ck_assert_int_eq(bc_driveline_locks(&w, &ld, 0.8), -1);
+		ck_assert_int_eq(bc_driveline_locks(&w, &ld, 0.05), 1); /* 415 N > 0.05 x 4 kN */
+	}
+}
+END_TEST
+
+START_TEST(load_sensitivity_properties)
+{
+	/* random two- and more-axle vehicles without in-group transfer: at the
+	 * ideal point every axle is at its limit mu ((1 - s) N + s N^2 / (n
+	 * N_ref)), the forces sum to X; the installed first lock gives an
+	 * efficiency <= 1 at the point; s = 0 is constant friction */
+	int r, nok = 0;
+
+	for (r = 0; r < 300; r++) {
+		struct bc_vehicle v;
+		struct bc_load ld;
+		struct bc_ideal_point ip, ip0;
+		struct bc_mu_point mp, mp0;
+		double mu = 0.3 + bc_test_urand(&rng), w, xsum = 0;
+		bool falling;
+		int j;
+
+		bc_test_random_vehicle(&v, &ld, &rng);
+		for (j = 0; j < v.naxles; j++)
+			v.axle[j].transfer_c = 0;
+		bc_supports_transfer(&v);
+		w = bc_load_weight(&ld);
+		v.friction.has_load = true;
+		v.friction.ref_load_n = w / v.naxles / 2 * (0.8 + 0.6 * bc_test_urand(&rng));
+		for (j = 0; j < v.naxles; j++)
+			v.friction.tyres[j] = 2;
+		v.friction.sensitivity = 0;
+		{
+			struct bc_vehicle c = v;
+			struct bc_mu_point mc;
+
+			c.friction.has_load = false;
+			if (bc_efficiency_at_mu(&c, &ld, mu, &mc) == BC_OK && bc_efficiency_at_mu(&v, &ld, mu, &mp0) == BC_OK) {
+				ck_assert_rel(mp0.z_max, mc.z_max, 1e-9);
+				ck_assert_rel(mp0.efficiency, mc.efficiency, 1e-9);
+			}
+			ck_assert_int_eq(bc_ideal_on_mu(&v, &ld, mu, &ip0, &falling), bc_ideal_on_mu(&c, &ld, mu, &ip, &falling));
+		}
+		v.friction.sensitivity = -0.3 * bc_test_urand(&rng);
+		if (bc_ideal_on_mu(&v, &ld, mu, &ip, &falling) != BC_OK || falling)
+			continue;
+		for (j = 0; j < v.naxles; j++) {
+			double n = ip.axle_load_n[j], s = v.friction.sensitivity;
+
+			ck_assert_rel(ip.axle_force_n[j], mu * ((1 - s) * n + s * n * n / (2 * v.friction.ref_load_n)), 1e-12);
+			xsum += ip.axle_force_n[j];
+		}
+		ck_assert_rel(xsum, ip.z * w, 1e-12);
+		if (bc_efficiency_at_mu(&v, &ld, mu, &mp) == BC_OK && !mp.rear_liftoff) {
+			ck_assert(mp.efficiency <= 1 + 1e-9);
+			nok++;
+		}
+	}
+	ck_assert_int_ge(nok, 100);
+}
+END_TEST
+
 static Suite *speed_suite(void)
 {
 	Suite *s = suite_create("speed");
@@ -260,6 +417,10 @@ static Suite *speed_suite(void)
 	tcase_add_test(t, more_downforce_never_lowers_z_max);
 	tcase_add_test(t, invariant_balance_at_b_over_l);
 	tcase_add_test(t, friction_factor_table_and_slope);
+	tcase_add_test(t, quadrature_by_hand);
+	tcase_add_test(t, stop_quadrature_is_the_closed_form);
+	tcase_add_test(t, driveline_by_hand);
+	tcase_add_test(t, load_sensitivity_properties);
 	suite_add_tcase(s, t);
 	return s;
 }
