@@ -50,6 +50,9 @@ bench "check fmvss135 (4 stops)" check vehicles/surrey-fwd-car.yaml --standard f
 bench "diagram --kind force (triangles)" diagram vehicles/gillespie-car.yaml
 bench "diagram --kind adhesion" diagram vehicles/gillespie-car.yaml --kind adhesion
 bench "proportion --optimize --also-gain-ratio (3 variables)" proportion tests/proportion/no-valve-passes.yaml --optimize --also-gain-ratio
+bench "bias, default sweep (21 speeds), PoliTo" bias vehicles/polito-fsae.yaml
+bench "stop --mu at 110 km/h with downforce, PoliTo (quadrature)" stop vehicles/polito-fsae.yaml --speed 110km/h --mu 1.4
+bench "size --balance-bar, MIT" size tests/cli/data/mit-fsae.yaml --balance-bar --front-share 0.708146 --target-decel 14.819m/s^2 --pedal-force 1000N
 echo
 echo "optimizer wall time and objective evaluations as reported (median of $N):"
 for f in vehicles/gillespie-car.yaml tests/cli/data/load-sensing-car.yaml tests/cli/data/inertia-car.yaml \
@@ -98,6 +101,18 @@ for j in 1 2; do
 		best=$(awk -v s="$s" -v b=$best 'BEGIN { r = 2e6 / s; print (r > b ? r : b) }')
 	done
 	awk -v j=$j -v b=$best 'BEGIN { printf "  -j %d  %6.2f M samples/s\n", j, b / 1e6 }'
+done
+echo
+echo "Monte Carlo at a speed (SPEC 4.17; aim: within 20 % of zero speed): PoliTo,"
+echo "bar share sigma 0.02, 10 friction values per sample, -j 1 (best of 3):"
+for sp in 0km/h 110km/h; do
+	best=0
+	for r in 1 2 3; do
+		s=$("$BC" efficiency vehicles/polito-fsae.yaml --vs-mu --no-percentiles --monte-carlo 2000000 -j 1 --speed $sp \
+			--tolerance hydraulics.balance_bar.front_share=sigma:0.02 -f json | awk '/"seconds"/ { gsub(/,/, "", $2); print $2 }')
+		best=$(awk -v s="$s" -v b=$best 'BEGIN { r = 2e6 / s; print (r > b ? r : b) }')
+	done
+	awk -v sp=$sp -v b=$best 'BEGIN { printf "  --speed %-8s  %6.2f M samples/s\n", sp, b / 1e6 }'
 done
 echo
 echo "proportion --monte-carlo 1000000 (4 triangles per sample), all cores:"

@@ -517,6 +517,7 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 		in.surface_mu = a.value;
 		in.surface_p_max_pa = a.p_max;
 	}
+	in.energy_terms = speed_terms_used(v) || a.gear > 0;
 	ini = in;
 	limiting = NULL;
 	if (a.state != BC_STATE_SERVICE) {

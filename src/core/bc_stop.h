@@ -16,6 +16,8 @@ struct bc_stop_in {
 	 * capped at surface_p_max_pa; brake_force_n is then ignored */
 	double surface_mu, surface_p_max_pa;
 	int gear;                 /* > 0: the driveline engaged in that gear (SPEC 4.17) */
+	bool energy_terms;        /* fill the rolling, drag and driveline energies where a closed
+	                             form gives the stop (the quadrature always does) */
 	struct bc_response resp[BC_MAX_AXLES]; /* equal for all when given once */
 };
 /* The two-axle split: share[0] = s, share[1] = 1 - s. */

@@ -35,6 +35,7 @@ struct stop_sys {
 	int gear;
 	double drive_n, declutch_mps;
 	bool drive_folded;
+	size_t nstate;            /* 3: speed, distance, brake energy; 6 with the other energies */
 };
 
 /* State integrated over time: speed, distance, brake, rolling and drag
@@ -116,9 +117,11 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 	d[0] = -(fb + drive_at(y, x[0]) + y->R + y->C * v2 + y->D4 * v2 * v2) / y->M;
 	d[1] = x[0];
 	d[2] = fb * x[0];
-	d[3] = rolling_at(y, x[0]) * x[0];
-	d[4] = y->c_drag * v2 * x[0];
-	d[5] = drive_total_at(y, x[0]) * x[0];
+	if (y->nstate > 3) {
+		d[3] = rolling_at(y, x[0]) * x[0];
+		d[4] = y->c_drag * v2 * x[0];
+		d[5] = drive_total_at(y, x[0]) * x[0];
+	}
 }
 
 /* One Dormand-Prince step; returns the error estimate (relative, on v and s). */
@@ -127,14 +130,18 @@ static double dp45_step(const struct stop_sys *y, double t, const struct stop_st
 {
 	static const double atol[STOP_N] = { 1e-3, 1e-3, BC_INF, BC_INF, BC_INF, BC_INF };
 	double xa[STOP_N] = { x->v, x->s, x->e, x->er, x->ed, x->ee }, o[STOP_N];
-	double err = bc_dp45_step(deriv, y, t, xa, STOP_N, h, atol, o);
+	double err = bc_dp45_step(deriv, y, t, xa, y->nstate, h, atol, o);
 
 	out->v = o[0];
 	out->s = o[1];
 	out->e = o[2];
-	out->er = o[3];
-	out->ed = o[4];
-	out->ee = o[5];
+	if (y->nstate > 3) {
+		out->er = o[3];
+		out->ed = o[4];
+		out->ee = o[5];
+	} else {
+		out->er = out->ed = out->ee = 0;
+	}
 	return err;
 }
 
@@ -375,6 +382,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 	y.surface = in->surface_mu > 0;
 	y.fb = in->brake_force_n;
 	y.gear = in->gear;
+	y.nstate = in->energy_terms || in->surface_mu > 0 || in->gear > 0 ? STOP_N : 3;
 	y.drive_n = 0;
 	y.declutch_mps = v->driveline.declutch_mps;
 	y.drive_folded = false;
@@ -494,7 +502,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->time_s = t_full + tb;
 		out->brake_energy_j = x.e + y.fb * sb;
 		/* the rolling and drag energies of the closed form's phase */
-		if (quad_phase(&y, x.v, v1, q, &out->stop_speed_mps) == BC_OK) {
+		if (in->energy_terms && quad_phase(&y, x.v, v1, q, &out->stop_speed_mps) == BC_OK) {
 			out->rolling_energy_j = x.er + q[3];
 			out->drag_energy_j = x.ed + q[4];
 			out->driveline_energy_j = x.ee + q[5];

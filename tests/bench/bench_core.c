@@ -156,6 +156,87 @@ int main(void)
 		       "simulate, the same with ABS on mu 0.3", best * 1e3, o.time, o.substeps);
 		bc_vehicle_doc_release(&sc);
 	}
+	{
+		/* SPEC 4.17: the loads and lock limits at a speed, PoliTo with its
+		 * downforce (aim: >= 5e6/s), MIT with its load sensitivity (>= 2e6/s),
+		 * one point each: the load at the speed, the curve's first lock */
+		static struct bc_vehicle_doc pf, mit, pfv;
+		const char *valve[] = { "proportioning={knee: 2 MPa, slope: 0.4}" };
+		const char *drive[] = { "driveline={driven: rear, engine_braking: 20 N*m, gear_ratios: [2.6, 2.0, 1.6], "
+					"final_drive: 3.5, efficiency: 0.9, declutch_speed: 15 km/h}" };
+		struct bc_curve cvp, cvm;
+
+		if (bc_vehicle_load_file("vehicles/polito-fsae.yaml", NULL, 0, &pf, &e) ||
+		    bc_vehicle_load_file("tests/cli/data/mit-fsae.yaml", NULL, 0, &mit, &e) ||
+		    bc_vehicle_load_file("vehicles/polito-fsae.yaml", valve, 1, &pfv, &e)) {
+			fprintf(stderr, "bench_core: %s\n", e.msg);
+			return 2;
+		}
+		bc_curve_init(&pf.v, &cvp);
+		bc_curve_init(&mit.v, &cvm);
+		RATE("lock limit at a speed, PoliTo downforce (load + first lock)", {
+			struct bc_load ldv;
+			struct bc_mu_point mp;
+			bc_load_at_speed(&pf.v, &pf.loads[0], 10 + 1e-3 * (rep % 1000), &ldv, NULL);
+			bc_curve_efficiency_at_mu(&cvp, &ldv, 1.4, &mp);
+			sink += mp.z_max;
+		});
+		RATE("lock limit at a speed, MIT load sensitivity (the same)", {
+			struct bc_load ldv;
+			struct bc_mu_point mp;
+			bc_load_at_speed(&mit.v, &mit.loads[0], 10 + 1e-3 * (rep % 1000), &ldv, NULL);
+			bc_curve_efficiency_at_mu(&cvm, &ldv, 1.5, &mp);
+			sink += mp.z_max;
+		});
+		RATE("stop --mu 1.4 at 110 km/h, downforce and a valve (quadrature)", {
+			struct bc_stop_in in = { .v0_mps = 110 / 3.6 + 1e-6 * rep, .aero = true, .rolling = true,
+						  .share = { 0.6, 0.4 }, .surface_mu = 1.4, .surface_p_max_pa = BC_INF };
+			struct bc_stop_out o;
+			bc_stop(&pfv.v, &pfv.loads[0], &in, &o);
+			sink += o.distance_m;
+		});
+		{
+			/* simulate 5 s at 1 ms with downforce and engine braking (aim < 50 ms CPU) */
+			static struct bc_vehicle_doc pd;
+			static const double pt[] = { 0, 0.1 }, px[] = { 0, 1.2e6 };
+			struct bc_sim_in in;
+			struct bc_sim_out o;
+			double t0, best = 1e9;
+			clock_t c0, cbest = 0;
+
+			if (bc_vehicle_load_file("vehicles/polito-fsae.yaml", drive, 1, &pd, &e)) {
+				fprintf(stderr, "bench_core: %s\n", e.msg);
+				return 2;
+			}
+			in = pd.sim;
+			in.v = &pd.v;
+			in.ld = &pd.loads[0];
+			in.v0 = 30;
+			in.gear = 3;
+			in.t_end = 5;
+			in.v_final = 0;
+			in.input.t = pt;
+			in.input.x = px;
+			in.input.n = 2;
+			in.input_is_pressure = true;
+			for (int r = 0; r < 5; r++) {
+				t0 = now_s();
+				c0 = clock();
+				bc_simulate(&in, NULL, NULL, &o);
+				if (now_s() - t0 < best) {
+					best = now_s() - t0;
+					cbest = clock() - c0;
+				}
+			}
+			printf("  %-56s %8.1f ms  (%.2f s simulated, %ld sub-steps, %.1f ms CPU)\n",
+			       "simulate, PoliTo 30 m/s, downforce and --gear 3, 1 ms", best * 1e3, o.time, o.substeps,
+			       (double)cbest * 1e3 / CLOCKS_PER_SEC);
+			bc_vehicle_doc_release(&pd);
+		}
+		bc_vehicle_doc_release(&pf);
+		bc_vehicle_doc_release(&mit);
+		bc_vehicle_doc_release(&pfv);
+	}
 	bc_vehicle_doc_release(&car);
 	bc_vehicle_doc_release(&truck);
 	return sink > 0 ? 0 : 1;

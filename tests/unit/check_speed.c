@@ -290,6 +290,7 @@ START_TEST(stop_quadrature_is_the_closed_form)
 	memset(&in, 0, sizeof in);
 	in.v0_mps = 35;
 	in.aero = in.rolling = true;
+	in.energy_terms = true;
 	bc_stop_front_share(&in, 0.7);
 	ck_assert_int_eq(bc_unlocked_application(&v, &ld, 0.9, BC_INF, BC_LIM_NONE, &app), BC_OK);
 	in.brake_force_n = app.z * bc_load_weight(&ld);
