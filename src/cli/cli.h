@@ -33,6 +33,7 @@ struct bc_cli {
 	unsigned seen_global;
 	bool vehicle_optional; /* the command may run without a VEHICLE operand */
 	bool raw_output;       /* the command wrote its own output (SVG), not c->doc */
+	bool warned;           /* a once-per-run warning was given (falling_load) */
 };
 
 /* A subcommand option: long name, whether it takes a value, and an id. */

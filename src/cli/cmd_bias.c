@@ -178,6 +178,12 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 	bc_out_bool(d, row, "rear_liftoff", "lift-off", !p->falling && (!ok || (p->lock_ok && p->mp.rear_liftoff)));
 	if (v->friction.has_load)
 		bc_out_bool(d, row, "falling_load", "falling load", p->falling);
+	if (p->falling && !c->warned) {
+		fprintf(c->err, "brakecalc: warning: on mu %g at %.1f km/h an axle's lock or the ideal point puts its "
+			"tyres beyond the peak of mu N (friction.load): that row is null, and any like it\n", mu,
+			speed * 3.6);
+		c->warned = true;
+	}
 	for (j = 0; j < v->naxles; j++) {
 		load[j] = ok ? p->ip.axle_load_n[j] : BC_NAN;
 		force[j] = ok ? p->ip.axle_force_n[j] - p->drive[j] : BC_NAN; /* the brake's */

@@ -170,6 +170,11 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 			lk.meet_front_n = ok ? ip.front_force_n : BC_NAN;
 			lk.meet_rear_n = ok ? ip.rear_force_n : BC_NAN;
 			bc_out_bool(d, row, "falling_load", "falling load", falling);
+			if (falling && !c->warned) {
+				fprintf(c->err, "brakecalc: warning: on mu %g the ideal point puts an axle's tyres beyond "
+					"the peak of mu N (friction.load): its lockup entry is null\n", a->mu[k]);
+				c->warned = true;
+			}
 		}
 		bc_out_num(d, row, "front_intercept", "front Ff(0)", BC_Q_FORCE, 1, lk.front_intercept_n);
 		bc_out_num(d, row, "front_slope", "front dFf/dFr", BC_Q_NONE, 4, lk.front_slope);

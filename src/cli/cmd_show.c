@@ -112,27 +112,51 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 		/* SPEC 4.17's driveline and the wheel torque in each gear */
 		const struct bc_driveline *dl = &v->driveline;
 		struct bc_onode *dv = bc_out_obj(d, r, "driveline", "Driveline (engine braking with --gear N)");
-		struct bc_onode *tab = bc_out_arr(d, dv, "driven", "driven axles");
+		struct bc_onode *tab;
 		int j, k;
 
-		for (j = 0; j < v->naxles; j++)
-			if (dl->split[j] > 0) {
+		if (c->fmt == BC_FMT_JSON) {
+			/* SPEC 4.17's keys: lists of the driven axles, their splits,
+			 * the gear ratios and the wheel torque in each gear */
+			struct bc_onode *dn = bc_out_arr(d, dv, "driven", "driven"), *ts;
+
+			ts = bc_out_arr(d, dv, "torque_split", "torque split");
+			for (j = 0; j < v->naxles; j++)
+				if (dl->split[j] > 0) {
+					bc_out_str(d, dn, "name", "name", v->axle[j].name);
+					bc_out_num(d, ts, "split", "split", BC_Q_NONE, 4, dl->split[j]);
+				}
+			bc_out_num(d, dv, "engine_braking", "engine braking torque", BC_Q_TORQUE, 2, dl->engine_braking_nm);
+			tab = bc_out_arr(d, dv, "gear_ratios", "gear ratios");
+			for (k = 0; k < dl->ngears; k++)
+				bc_out_num(d, tab, "ratio", "ratio", BC_Q_NONE, 4, dl->gear_ratio[k]);
+			bc_out_num(d, dv, "final_drive", "final drive", BC_Q_NONE, 4, dl->final_drive);
+			bc_out_num(d, dv, "efficiency", "efficiency", BC_Q_NONE, 4, dl->efficiency);
+			bc_out_num(d, dv, "declutch_speed", "declutch speed", BC_Q_SPEED, 1, dl->declutch_mps);
+			tab = bc_out_arr(d, dv, "wheel_torque", "wheel torque");
+			for (k = 0; k < dl->ngears; k++)
+				bc_out_num(d, tab, "torque", "torque", BC_Q_TORQUE, 1, bc_driveline_wheel_torque(v, k + 1));
+		} else {
+			tab = bc_out_arr(d, dv, "driven", "driven axles");
+			for (j = 0; j < v->naxles; j++)
+				if (dl->split[j] > 0) {
+					struct bc_onode *dr = bc_out_row(d, tab);
+
+					bc_out_str(d, dr, "name", "axle", v->axle[j].name);
+					bc_out_num(d, dr, "torque_split", "torque split", BC_Q_NONE, 4, dl->split[j]);
+				}
+			bc_out_num(d, dv, "engine_braking", "engine braking torque", BC_Q_TORQUE, 2, dl->engine_braking_nm);
+			bc_out_num(d, dv, "final_drive", "final drive", BC_Q_NONE, 4, dl->final_drive);
+			bc_out_num(d, dv, "efficiency", "efficiency", BC_Q_NONE, 4, dl->efficiency);
+			bc_out_num(d, dv, "declutch_speed", "declutch speed", BC_Q_SPEED, 1, dl->declutch_mps);
+			tab = bc_out_arr(d, dv, "gears", "gears");
+			for (k = 0; k < dl->ngears; k++) {
 				struct bc_onode *dr = bc_out_row(d, tab);
 
-				bc_out_str(d, dr, "name", "axle", v->axle[j].name);
-				bc_out_num(d, dr, "torque_split", "torque split", BC_Q_NONE, 4, dl->split[j]);
+				bc_out_num(d, dr, "gear", "gear", BC_Q_COUNT, 0, k + 1);
+				bc_out_num(d, dr, "ratio", "ratio", BC_Q_NONE, 4, dl->gear_ratio[k]);
+				bc_out_num(d, dr, "wheel_torque", "wheel torque", BC_Q_TORQUE, 1, bc_driveline_wheel_torque(v, k + 1));
 			}
-		bc_out_num(d, dv, "engine_braking", "engine braking torque", BC_Q_TORQUE, 2, dl->engine_braking_nm);
-		bc_out_num(d, dv, "final_drive", "final drive", BC_Q_NONE, 4, dl->final_drive);
-		bc_out_num(d, dv, "efficiency", "efficiency", BC_Q_NONE, 4, dl->efficiency);
-		bc_out_num(d, dv, "declutch_speed", "declutch speed", BC_Q_SPEED, 1, dl->declutch_mps);
-		tab = bc_out_arr(d, dv, "gears", "gears");
-		for (k = 0; k < dl->ngears; k++) {
-			struct bc_onode *dr = bc_out_row(d, tab);
-
-			bc_out_num(d, dr, "gear", "gear", BC_Q_COUNT, 0, k + 1);
-			bc_out_num(d, dr, "ratio", "ratio", BC_Q_NONE, 4, dl->gear_ratio[k]);
-			bc_out_num(d, dr, "wheel_torque", "wheel torque", BC_Q_TORQUE, 1, bc_driveline_wheel_torque(v, k + 1));
 		}
 	}
 	if (v->friction.nspeed > 0 || v->friction.has_slope || v->friction.has_load) {
@@ -142,6 +166,17 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 			bc_out_str(d, fo, "speed_table", "factor by speed", NULL);
 		} else if (v->friction.has_slope) {
 			bc_out_num(d, fo, "speed_slope", "slope [s/m]", BC_Q_NONE, 6, v->friction.slope_spm);
+		} else if (c->fmt == BC_FMT_JSON) {
+			/* SPEC 4.17: [[speed, factor], ...] */
+			struct bc_onode *tab = bc_out_arr(d, fo, "speed_table", "factor by speed");
+			int k;
+
+			for (k = 0; k < v->friction.nspeed; k++) {
+				struct bc_onode *pair = bc_out_arr(d, tab, "row", "row");
+
+				bc_out_num(d, pair, "speed", "speed", BC_Q_SPEED, 1, v->friction.speed_mps[k]);
+				bc_out_num(d, pair, "factor", "factor", BC_Q_NONE, 4, v->friction.factor[k]);
+			}
 		} else {
 			struct bc_onode *tab = bc_out_arr(d, fo, "speed_table", "factor by speed");
 			int k;

@@ -233,6 +233,8 @@ static int balance_bar(struct bc_cli *c, struct size_args *a)
 	af = bc_piston_area(1, v->hyd.bar.front_mc_m);
 	/* the rear bore with k = (1 - S) A_f / (S A_r) at the bar's share S */
 	dr = v->hyd.bar.front_mc_m * sqrt((1 - S) / (S * k));
+	if (BC_SEEN(a, O_TARGET) && v->hyd.booster.present && !(v->hyd.booster.ratio > 1))
+		return bc_cli_needs(c, "size --balance-bar --target-decel", "hydraulics.booster.ratio"), -1;
 	if (BC_SEEN(a, O_TARGET)) {
 		/* the bar at s: Pa for X = m D, pushrod s F = Pa A_f */
 		struct bc_vehicle w = *v;
@@ -258,6 +260,8 @@ static int balance_bar(struct bc_cli *c, struct size_args *a)
 	bc_out_str(d, r, "load", "Load", c->load->name);
 	if (BC_SEEN(a, O_IDEAL_AT))
 		bc_out_num(d, r, "ideal_at", "Ideal share taken at", BC_Q_ACCEL, 3, a->z);
+	if (BC_SEEN(a, O_SPEED))
+		bc_out_num(d, r, "speed", "At the speed", BC_Q_SPEED, 1, a->speed_mps);
 	bc_out_num(d, r, "front_share", "Target front share", BC_Q_NONE, 4, a->share);
 	bc_out_num(d, r, "bar_front_share", "Bar setting s with the file's bores", BC_Q_NONE, 4, s);
 	bc_out_num(d, r, "bar_ratio", "s/(1 - s)", BC_Q_NONE, 4, s / (1 - s));
@@ -301,8 +305,12 @@ int cmd_size(struct bc_cli *c, int argc, char **argv)
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;
 	if (BC_SEEN(&a, O_BAR)) {
-		if (BC_SEEN(&a, O_SHARE) + BC_SEEN(&a, O_IDEAL_AT) != 1 || BC_SEEN(&a, O_BOOSTER_FAILURE) ||
-		    BC_SEEN(&a, O_AXLE) || BC_SEEN(&a, O_PEDAL_LIMIT) || BC_SEEN(&a, O_MU)) {
+		if (BC_SEEN(&a, O_BOOSTER_FAILURE) || BC_SEEN(&a, O_AXLE) || BC_SEEN(&a, O_PEDAL_LIMIT) || BC_SEEN(&a, O_MU)) {
+			bc_err_set(&c->e, "size --balance-bar sizes the bar and its bores: --booster-failure, --axle, "
+				   "--pedal-force-limit and --mu do not go with it");
+			return BC_EXIT_USAGE;
+		}
+		if (BC_SEEN(&a, O_SHARE) + BC_SEEN(&a, O_IDEAL_AT) != 1) {
 			bc_err_set(&c->e, "size --balance-bar needs one of --front-share and --ideal-at (with --bar-share, "
 				   "--speed, --standard-sizes, --target-decel and --pedal-force)");
 			return BC_EXIT_USAGE;

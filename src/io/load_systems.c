@@ -676,13 +676,16 @@ int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, 
 			return -1;
 		dl->ngears++;
 	}
-	if (bc_ld_get_qty(n, "driveline", "engine_braking", BC_DIM_ENERGY, 0, R_NONNEG, true, 0, &dl->engine_braking_nm, e) ||
+	/* no engine_braking: a torque converter passes almost none back */
+	if (bc_ld_get_qty(n, "driveline", "engine_braking", BC_DIM_ENERGY, 0, R_NONNEG, false, 0, &dl->engine_braking_nm, e) ||
 	    bc_ld_get_qty(n, "driveline", "final_drive", BC_DIM_NONE, 0, R_POS, false, 1, &dl->final_drive, e) ||
-	    bc_ld_get_qty(n, "driveline", "efficiency", BC_DIM_NONE, 0, R_UNIT_CLOSED, false, 1, &dl->efficiency, e) ||
+	    bc_ld_get_qty(n, "driveline", "efficiency", BC_DIM_NONE, 0, R_ANY, false, 1, &dl->efficiency, e) ||
 	    bc_ld_get_qty(n, "driveline", "declutch_speed", BC_DIM_SPEED, 0, R_NONNEG, false, 0, &dl->declutch_mps, e))
 		return -1;
-	if (!(dl->efficiency > 0)) {
-		bc_err_at(e, &bc_ytree_get(n, "efficiency")->pos, "driveline.efficiency must lie in (0, 1]");
+	if (!(dl->efficiency > 0) || !(dl->efficiency <= 1)) {
+		const struct bc_ynode *ef = bc_ytree_get(n, "efficiency");
+
+		bc_err_at(e, &ef->pos, "driveline.efficiency must lie in (0, 1] (got '%s')", ef->value);
 		return -1;
 	}
 	dl->present = true;

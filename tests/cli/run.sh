@@ -1984,7 +1984,8 @@ jcheck "sim drag height front" "$T/sdh.json" rows.0.load_front "$(awk 'BEGIN { p
 DL='driveline={driven: rear, engine_braking: 20 N*m, gear_ratios: [2.6, 2.0, 1.6], final_drive: 3.5, efficiency: 0.9, declutch_speed: 15 km/h}'
 DL0='driveline={driven: rear, engine_braking: 20 N*m, gear_ratios: [2.6, 2.0, 1.6], final_drive: 3.5, efficiency: 0.9}'
 run_json "driveline show" "$T/dls.json" show $PF --set "$DL"
-jcheck "driveline wheel torque" "$T/dls.json" driveline.gears.2.wheel_torque 124.44444 1e-4
+jcheck "driveline wheel torque" "$T/dls.json" driveline.wheel_torque.2 124.44444 1e-4
+jstr "driveline driven" "$T/dls.json" driveline.driven.0 rear
 # engaged to rest: the closed form with F0 = F_b + F_E, the same as --force F_b + F_E
 run_json "gear closed form" "$T/dg1.json" stop $PF --speed 100km/h --force 3kN --gear 3 --set "$DL0" --no-aero
 run_json "gear as force" "$T/dg2.json" stop $PF --speed 100km/h --force 3529.5508274231679N --no-aero
