@@ -318,6 +318,18 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 			   v.axle[BC_REAR].gain_m3 / v.axle[BC_FRONT].gain_m3);
 		bc_out_num(d, r, "rear_gain", "Rear gain", BC_Q_GAIN, 3, v.axle[BC_REAR].gain_m3);
 	}
+	for (i = 0; i < nreqs; i++) {
+		/* SPEC 4.17: a requirement whose lock lies past the peak of mu N
+		 * has no answer */
+		struct bc_req_result rr;
+
+		bc_requirement_eval(&v, &reqs[i], &rr);
+		if (rr.falling_load) {
+			bc_err_set(&c->e, "requirement '%s': on mu %g (at rest) an axle would lock beyond the peak of "
+				   "mu N (friction.load)", reqs[i].name, reqs[i].mu);
+			return BC_EXIT_USAGE;
+		}
+	}
 	arr = bc_out_arr(d, r, "requirements", "Requirements");
 	for (i = 0; i < nreqs; i++) {
 		struct bc_req_result rr;

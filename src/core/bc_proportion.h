@@ -25,6 +25,7 @@ struct bc_req_result {
 	double efficiency_front, efficiency_rear;
 	int locks_first;
 	bool pass;
+	bool falling_load;                  /* the lock lies past the peak of mu N (SPEC 4.17): achieved 0 */
 };
 enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_requirement *r,
 				   struct bc_req_result *out);

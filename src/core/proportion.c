@@ -18,14 +18,17 @@ enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_r
 	ld = &v->loads[r->load];
 	v = bc_vehicle_at_load(v, ld, &tmp); /* a sensing valve's knee at this load */
 	out->efficiency_front = out->efficiency_rear = BC_NAN;
+	p.falling_load = false;
+	out->falling_load = false;
 	if (r->mu > 0 && bc_efficiency_at_mu(v, ld, r->mu, &p) == BC_OK) {
 		out->achieved_z = p.z_max;
 		out->locks_first = p.limiting;
 		out->efficiency_front = bc_support_efficiency(v, &p, BC_FRONT);
 		out->efficiency_rear = bc_support_efficiency(v, &p, BC_REAR);
 	} else {
-		out->achieved_z = 0; /* nothing brakes on this surface */
+		out->achieved_z = 0; /* nothing brakes on this surface (or past the peak load) */
 		out->locks_first = BC_FRONT;
+		out->falling_load = p.falling_load;
 	}
 	out->margin = out->achieved_z / r->z - 1;
 	out->pass = out->achieved_z >= r->z;

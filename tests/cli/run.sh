@@ -2076,5 +2076,11 @@ jstr "falling first rows" "$T/sf.json" rows.0.falling_load false
 jstr "falling last row" "$T/sf.json" rows.19.falling_load true
 jstr "falling last row null" "$T/sf.json" rows.19.efficiency null
 expect_usage "falling stop" "peak of mu N" stop $MIT --speed 60km/h --mu 2 --set "$FALL"
+expect_usage "falling requirement" "beyond the peak of mu N" proportion $MIT --set "$FALL" \
+	--set 'requirements=[{name: r1, load: race, mu: 1.8, decel: 1.0 g}]'
+bc ideal $MIT --mu 1.8 --set "$FALL" -f json >"$T/sfi.json" 2>"$T/err"
+jstr "falling lockup" "$T/sfi.json" lockup.0.falling_load true
+jstr "falling lockup null" "$T/sfi.json" lockup.0.meet_front_force null
+grep -q 'beyond the peak' "$T/err" && ok || bad "ideal falling: no warning"
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
