@@ -285,6 +285,36 @@ static enum bc_status stop_at_pressure(const struct bc_vehicle *v, const struct 
 	return stop_with(v, ld, &in, out);
 }
 
+/* SPEC 4.17: where downforce, a drag height or the friction against speed
+ * moves the lock limit with the speed, the stop on a surface follows it
+ * (stop --mu's force), its pressure capped at p_max; else the stop at the
+ * application pa found at rest. */
+static bool limit_moves_with_speed(const struct bc_vehicle *v)
+{
+	return bc_aero_moves_loads(v) || v->friction.nspeed > 0 || v->friction.has_slope;
+}
+
+static enum bc_status stop_on_surface(const struct bc_vehicle *v, const struct bc_load *ld, double pa, double mu,
+				      double p_max, double v0, double grade, struct bc_check_result *out)
+{
+	struct bc_stop_in in = { 0 };
+	double f[BC_MAX_AXLES];
+	int j;
+
+	if (!limit_moves_with_speed(v))
+		return stop_at_pressure(v, ld, pa, v0, grade, out);
+	bc_axle_forces(v, pa, f);
+	in.v0_mps = v0;
+	for (j = 0; j < v->naxles; j++)
+		in.resp[j] = v->axle[j].response;
+	bc_stop_shares(&in, f, v->naxles);
+	in.grade = grade;
+	in.surface_mu = mu;
+	in.surface_p_max_pa = p_max;
+	out->pressure_pa = pa;
+	return stop_with(v, ld, &in, out);
+}
+
 /* One circuit failed (SPEC 4.13): the intact axle's pressure rises to its
  * lock limit on mu, at most to what the pedal limit gives; the failed axle
  * brakes with its spring brake, if any. The value is the mean deceleration
@@ -486,7 +516,7 @@ enum bc_status bc_std_eval(const struct bc_vehicle *v, const struct bc_load *ld,
 			st = capped_pressure(v, ld, in->mu, p_max, by, out, &pa);
 		if (st != BC_OK)
 			return st;
-		st = stop_at_pressure(v, ld, pa, in->speed_mps, in->grade, out);
+		st = stop_on_surface(v, ld, pa, in->mu, p_max, in->speed_mps, in->grade, out);
 		if (st != BC_OK)
 			return st;
 		out->limit = t->a * vk + t->b * vk * vk;
@@ -524,7 +554,7 @@ enum bc_status bc_std_eval(const struct bc_vehicle *v, const struct bc_load *ld,
 			st = capped_pressure(v, ld, in->mu, p_max, by, out, &pa);
 		if (st != BC_OK)
 			return st;
-		st = stop_at_pressure(v, ld, pa, in->speed_mps, in->grade, out);
+		st = stop_on_surface(v, ld, pa, in->mu, p_max, in->speed_mps, in->grade, out);
 		if (st != BC_OK)
 			return st;
 		out->limit = bc_msha_limit_m(ld->mass_kg, in->speed_mps);

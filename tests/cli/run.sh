@@ -2082,5 +2082,13 @@ bc ideal $MIT --mu 1.8 --set "$FALL" -f json >"$T/sfi.json" 2>"$T/err"
 jstr "falling lockup" "$T/sfi.json" lockup.0.falling_load true
 jstr "falling lockup null" "$T/sfi.json" lockup.0.meet_front_force null
 grep -q 'beyond the peak' "$T/err" && ok || bad "ideal falling: no warning"
+# check's stop predictions are stop's at a speed (SPEC 4.17): FMVSS 135's cold
+# effectiveness on the PoliTo car with two roles is stop --mu 0.9 with the
+# 500 N pedal limit, the lock limit followed at each speed
+sed 's/^  race: .*/  gvwr: { mass: 300 kg, front_fraction: 0.47, cg_height: 0.25 m, role: gvwr }\n  light: { mass: 275 kg, front_fraction: 0.4701639344262295, cg_height: 0.245 m, role: lightly_loaded }/' \
+	$PF >"$T/pr.yaml"
+run_json "check at speed" "$T/cs.json" check "$T/pr.yaml" --standard fmvss135
+run_json "stop for check" "$T/cs2.json" stop "$T/pr.yaml" --load gvwr --speed 100km/h --mu 0.9 --pedal-force-limit 500N
+jcheck "check = stop at speed" "$T/cs.json" tests.0.value "$($JGET "$T/cs2.json" distance)" 1e-9
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
