@@ -112,6 +112,13 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 	const struct stop_sys *y = ctx;
 	double fb = y->fb * ramp_at(y, t), v2 = x[0] * x[0];
 
+	if (y->nstate == 3) {
+		/* SPEC 4.7's force alone: no surface model, driveline or v^4 term */
+		d[0] = -(fb + y->R + y->C * v2) / y->M;
+		d[1] = x[0];
+		d[2] = fb * x[0];
+		return;
+	}
 	if (y->surface)
 		fb = ramp_at(y, t) * surface_force(y, x[0], NULL);
 	d[0] = -(fb + drive_at(y, x[0]) + y->R + y->C * v2 + y->D4 * v2 * v2) / y->M;
@@ -382,7 +389,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 	y.surface = in->surface_mu > 0;
 	y.fb = in->brake_force_n;
 	y.gear = in->gear;
-	y.nstate = in->energy_terms || in->surface_mu > 0 || in->gear > 0 ? STOP_N : 3;
+	y.nstate = 3; /* set below, once the terms are known */
 	y.drive_n = 0;
 	y.declutch_mps = v->driveline.declutch_mps;
 	y.drive_folded = false;
@@ -407,6 +414,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		if (!isfinite(y.fb))
 			return BC_ENOROOT;
 	}
+	y.nstate = in->energy_terms || y.surface || y.gear > 0 || fabs(y.D4) > 0 ? STOP_N : 3;
 	out->downforce_initial_n = y.lift_k * v0 * v0;
 	out->rolling_force_initial_n = rolling_at(&y, v0);
 	y.naxles = v->naxles;
