@@ -2047,6 +2047,10 @@ jcheck "sens ideal decel" "$T/si.json" rows.0.deceleration 14.8190 0.0001
 jcheck "sens ideal share" "$T/si.json" rows.0.ideal_front_share 0.708146 1e-6
 jcheck "sens bar rear share" "$T/si.json" rows.0.bar_front_share 0.486601 1e-6   # rear 0.513399 [0.513]
 jstr "sens falling" "$T/si.json" rows.0.falling_load false
+# the brake torque per brake at that point, F r / 2 with r = 8 in: 362.505 /
+# 149.402 N*m [362.576 / 149.460]
+jcheck "sens front torque" "$T/si.json" rows.0.axles.0.force "$(awk 'BEGIN { printf "%.9g", 362.505 * 2 / 0.2032 }')" 0.01
+jcheck "sens rear torque" "$T/si.json" rows.0.axles.1.force "$(awk 'BEGIN { printf "%.9g", 149.402 * 2 / 0.2032 }')" 0.01
 run_json "sens show" "$T/ss.json" show $MIT
 jcheck "sens peak load" "$T/ss.json" friction.peak_load 2314.83 0.01
 # the ideal point of ideal --mu is the same point; its lines are curves (null)
