@@ -167,7 +167,7 @@ void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_spe
  * at v_hi or just above v_lo (SPEC 4.17). 0, or -1 with c->e set. */
 int bc_cli_gear_opt(struct bc_cli *c, const char *opt, const char *arg, int *gear);
 int bc_cli_gear_check(struct bc_cli *c, int gear);
-int bc_cli_gear_locks(struct bc_cli *c, int gear, double mu, double v_hi, double v_lo);
+int bc_cli_gear_locks(struct bc_cli *c, const struct bc_vehicle *v, int gear, double mu, double v_hi, double v_lo);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
 
 /* Subcommands. */

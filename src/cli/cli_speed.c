@@ -66,9 +66,8 @@ int bc_cli_gear_check(struct bc_cli *c, int gear)
 	return 0;
 }
 
-int bc_cli_gear_locks(struct bc_cli *c, int gear, double mu, double v_hi, double v_lo)
+int bc_cli_gear_locks(struct bc_cli *c, const struct bc_vehicle *v, int gear, double mu, double v_hi, double v_lo)
 {
-	const struct bc_vehicle *v = &c->vdoc.v;
 	double speeds[2] = { v_hi, v_lo };
 	int k;
 
@@ -82,8 +81,8 @@ int bc_cli_gear_locks(struct bc_cli *c, int gear, double mu, double v_hi, double
 
 		if (!(bc_driveline_forces(&w, gear, sp, w.drive_n) > 0))
 			continue;
-		if (bc_cli_load_at_speed(c, c->load, sp, &ldv, &t))
-			return -1;
+		if (bc_load_at_speed(&w, c->load, sp, &ldv, &t) != BC_OK)
+			return bc_cli_load_at_speed(c, c->load, sp, &ldv, &t);
 		j = bc_driveline_locks(&w, &ldv, mu * t.friction_factor);
 		if (j >= 0) {
 			bc_err_set(&c->e, "--gear %d: at %.1f km/h the driveline's %.1f N on axle '%s' is above its lock "

@@ -80,7 +80,7 @@ struct bias_point {
 	struct bc_speed_terms t;
 	struct bc_ideal_point ip;
 	struct bc_mu_point mp;
-	bool ideal_ok, lock_ok, falling;
+	bool ideal_ok, lock_ok, falling, liftoff;
 	double z, decel, bar_share;
 	double drive[BC_MAX_AXLES];  /* the driveline's force on each axle (--gear) */
 };
@@ -91,12 +91,13 @@ static int bias_at(struct bc_cli *c, double speed, double mu, int gear, struct b
 	const struct bc_vehicle *v = &vg;
 	struct bc_load ldv;
 	double w, x, brake[BC_MAX_AXLES];
+	enum bc_status st;
 	int j;
 
 	if (gear > 0) {
 		/* the tyre forces X_i are the brakes' and the driveline's */
 		bc_driveline_forces(&vg, gear, speed, vg.drive_n);
-		if (bc_cli_gear_locks(c, gear, mu, speed, speed))
+		if (bc_cli_gear_locks(c, &c->vdoc.v, gear, mu, speed, speed))
 			return -1;
 	}
 	for (j = 0; j < v->naxles; j++)
@@ -106,7 +107,10 @@ static int bias_at(struct bc_cli *c, double speed, double mu, int gear, struct b
 	w = bc_load_weight(&ldv);
 	/* the ideal point: every axle at its limit (X = mu f_v (W + F_L) at
 	 * constant friction) */
-	p->ideal_ok = bc_ideal_on_mu(v, &ldv, mu * p->t.friction_factor, &p->ip, &p->falling) == BC_OK;
+	p->ip.z = BC_NAN;
+	st = bc_ideal_on_mu(v, &ldv, mu * p->t.friction_factor, &p->ip, &p->falling);
+	p->ideal_ok = st == BC_OK;
+	p->liftoff = st == BC_ELIFTOFF;
 	x = p->ip.z * w;
 	p->z = p->ip.z;
 	p->decel = bc_speed_decel(&ldv, &p->t, x);
@@ -175,7 +179,7 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 		bc_out_num(d, row, "bar_front_share", "bar s", BC_Q_NONE, 4, BC_NAN);
 		bc_out_str(d, row, "bar_beyond_range", "beyond 2:1", NULL);
 	}
-	bc_out_bool(d, row, "rear_liftoff", "lift-off", !p->falling && (!ok || (p->lock_ok && p->mp.rear_liftoff)));
+	bc_out_bool(d, row, "rear_liftoff", "lift-off", !p->falling && (p->liftoff || (p->lock_ok && p->mp.rear_liftoff)));
 	if (v->friction.has_load)
 		bc_out_bool(d, row, "falling_load", "falling load", p->falling);
 	if (p->falling && !c->warned) {

@@ -159,7 +159,17 @@ static int vs_mu(struct bc_cli *c, struct eff_args *a)
 		enum bc_status st = bc_efficiency_at_mu(v, a->ld, mu * a->fv, &p);
 
 		p.mu = mu;
-		if (a->gear > 0 && bc_cli_gear_locks(c, a->gear, mu, a->speed_mps, a->speed_mps))
+		if (p.falling_load) {
+			/* SPEC 4.17: past the peak of mu N the row's lock values are null */
+			int j;
+
+			for (j = 0; j < v->naxles; j++)
+				p.lock_pressure_pa[j] = p.efficiency_axle[j] = BC_NAN;
+			p.efficiency = p.z_max = BC_NAN;
+			p.rear_liftoff = false;
+			st = BC_ENOROOT;
+		}
+		if (a->gear > 0 && bc_cli_gear_locks(c, &c->vdoc.v, a->gear, mu, a->speed_mps, a->speed_mps))
 			return BC_EXIT_USAGE;
 
 		row = bc_out_row(d, arr);
@@ -394,7 +404,7 @@ static int vs_mu_mc(struct bc_cli *c, struct eff_args *a, long n)
 			bc_out_num(d, row, "efficiency_p95", "E p95", BC_Q_NONE, 4, pc[2]);
 		}
 		bc_out_num(d, row, "z_max_mean", "z max mean", BC_Q_Z, 4, mean[1]);
-		if (a->mc.percentiles && !a->at_speed && !c->vdoc.v.friction.has_load) {
+		if (a->mc.percentiles && !a->at_speed && !c->vdoc.v.friction.has_load && !(fabs(a->fv - 1) > 0)) {
 			bc_out_num(d, row, "z_max_p05", "z max p5", BC_Q_Z, 4, pc[0] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p50", "z max p50", BC_Q_Z, 4, pc[1] * m.mu[k]);
 			bc_out_num(d, row, "z_max_p95", "z max p95", BC_Q_Z, 4, pc[2] * m.mu[k]);

@@ -159,7 +159,7 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 			}
 			continue;
 		}
-		if (v->friction.has_load) {
+		if (bc_friction_by_load(&v->friction)) {
 			/* SPEC 4.17: with a load sensitivity the lockup lines are curves:
 			 * only their meeting point, the ideal point on mu */
 			struct bc_ideal_point ip;
@@ -196,7 +196,10 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 			if (bc_efficiency_at_mu(bc_vehicle_at_load(v, ld0, &vtmp), ld, mu, &mp) != BC_OK)
 				for (j = 0; j < v->naxles; j++)
 					mp.lock_pressure_pa[j] = mp.efficiency_axle[j] = BC_NAN;
-			if (v->friction.has_load) {
+			if (mp.falling_load) {
+				for (j = 0; j < v->naxles; j++)
+					lz[j] = mp.lock_pressure_pa[j] = BC_NAN;
+			} else if (bc_friction_by_load(&v->friction)) {
 				/* the efficiency is X at the lock over X at the ideal point */
 				struct bc_ideal_point ip;
 				bool falling;

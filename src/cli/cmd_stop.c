@@ -31,6 +31,7 @@ struct stop_args {
 	char state_name[64];
 	bool surface_at_speed;      /* --mu follows the lock limit at each speed (SPEC 4.17) */
 	int gear;                   /* --gear N (0: the clutch open) */
+	const struct bc_vehicle *vs; /* the vehicle the speed model uses (--no-aero: without aero) */
 };
 
 /* SPEC 4.17 in use: the stop gains its force and energy terms. */
@@ -199,7 +200,9 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 		double mu = a->value;
 
 		if (a->surface_at_speed) {
-			if (bc_cli_load_at_speed(c, ld, a->speed, &ldv, &t))
+			v = a->vs; /* --no-aero: its copy without aero, as bc_stop takes it */
+			if (bc_load_at_speed(v, ld, a->speed, &ldv, &t) != BC_OK &&
+			    bc_cli_load_at_speed(c, ld, a->speed, &ldv, &t))
 				return -1;
 			ld = &ldv;
 			mu *= t.friction_factor;
@@ -212,7 +215,7 @@ static int brake_force(struct bc_cli *c, const struct stop_args *a, double *fb, 
 		}
 		if (!(a->value > 0) || bc_efficiency_at_mu(v, ld, mu, &mp) != BC_OK ||
 		    bc_unlocked_application(v, ld, mu, a->p_max, a->p_max_by, &app) != BC_OK) {
-			if (a->value > 0 && mp.falling_load)
+			if (a->value > 0 && mp.first_falling)
 				bc_err_set(&c->e, "--mu: on mu %g at %.2f km/h an axle would lock beyond the peak of mu N "
 					   "(friction.load): mu N falls with load there", a->value, a->speed * 3.6);
 			else
@@ -503,9 +506,6 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	a.surface_at_speed = a.mode == O_MU && a.state == BC_STATE_SERVICE &&
 			     ((in.aero && bc_aero_moves_loads(v)) || v->friction.nspeed > 0 || v->friction.has_slope ||
 			      a.gear > 0);
-	if (a.surface_at_speed && a.gear > 0 &&
-	    bc_cli_gear_locks(c, a.gear, a.value, a.speed, fmax(a.final_speed, v->driveline.declutch_mps)))
-		return BC_EXIT_USAGE;
 	if (a.surface_at_speed && !in.aero) {
 		/* --no-aero: the friction alone moves the limit */
 		vna = *v;
@@ -513,6 +513,10 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 		vna.drag_c_kg_per_m = 0;
 		vstop = &vna;
 	}
+	a.vs = vstop;
+	if (a.surface_at_speed && a.gear > 0 &&
+	    bc_cli_gear_locks(c, vstop, a.gear, a.value, a.speed, fmax(a.final_speed, v->driveline.declutch_mps)))
+		return BC_EXIT_USAGE;
 	if (a.surface_at_speed) {
 		in.surface_mu = a.value;
 		in.surface_p_max_pa = a.p_max;
@@ -545,8 +549,18 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 		return BC_EXIT_USAGE;
 	}
 	if (st == BC_ENOROOT && a.surface_at_speed) {
-		bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g at %.2f km/h%s", a.value, a.speed * 3.6,
-			   v->friction.has_load ? " (or an axle would lock beyond the peak of mu N: friction.load)" : "");
+		/* which: the driveline alone locking its wheels, or a first lock past
+		 * the peak of mu N, at the speed the stop met it */
+		double sp = isfinite(o.surface_fail_mps) ? o.surface_fail_mps : a.speed;
+
+		int k;
+
+		/* the speed was a step's start: the lock lies at or just below it */
+		for (k = 0; a.gear > 0 && k <= 100 && sp * (1 - 0.01 * k) > v->driveline.declutch_mps; k++)
+			if (bc_cli_gear_locks(c, vstop, a.gear, a.value, sp * (1 - 0.01 * k), sp * (1 - 0.01 * k)))
+				return BC_EXIT_USAGE;
+		bc_err_set(&c->e, "--mu: no wheels-unlocked brake force on mu %g at %.2f km/h%s", a.value, sp * 3.6,
+			   v->friction.has_load ? " (its first axle would lock beyond the peak of mu N: friction.load)" : "");
 		return BC_EXIT_USAGE;
 	}
 	if (st != BC_OK) {

@@ -89,8 +89,10 @@ struct bc_mu_point {
 	int limiting;                       /* the axle that locks first */
 	bool rear_liftoff;                  /* no lock before the second support lifts off */
 	/* SPEC 4.17's load sensitivity: an axle's lock, or the ideal point, puts
-	 * its tyres beyond the peak of mu N (every lock value then NaN) */
-	bool falling_load;
+	 * its tyres beyond the peak of mu N (a row's lock values are then null:
+	 * the caller's to blank); first_falling: the first lock itself does (a
+	 * single result that needs it is an error). The values stay filled. */
+	bool falling_load, first_falling;
 };
 /* The axle of support s that locks first on the point's mu (-1: none of its
  * axles locks), and its efficiency and lock pressure (NaN then): a lone

@@ -65,6 +65,7 @@ struct bc_stop_out {
 	int limiting_initial, limiting_final;
 	bool quadrature;
 	double stop_speed_mps;    /* BC_ENOSTOP with F <= 0 at this speed (NaN: otherwise) */
+	double surface_fail_mps;  /* BC_ENOROOT: no wheels-unlocked force on the surface at this speed */
 };
 
 enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,

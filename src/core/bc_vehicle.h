@@ -258,6 +258,10 @@ struct bc_friction {
 };
 /* The tyre load beyond which mu N falls with load: N_ref (1 - s) / (-2 s)
  * (inf with s = 0). */
+static inline bool bc_friction_by_load(const struct bc_friction *f)
+{
+	return f->has_load && f->sensitivity < 0; /* s = 0: constant friction */
+}
 static inline double bc_friction_peak_load(const struct bc_friction *f)
 {
 	return f->sensitivity < 0 ? f->ref_load_n * (1 - f->sensitivity) / (-2 * f->sensitivity) : (double)INFINITY;

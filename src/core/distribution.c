@@ -573,7 +573,7 @@ static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, co
 
 	cl->cv = cv;
 	cl->ld = ld;
-	cl->sens = v->friction.has_load;
+	cl->sens = bc_friction_by_load(&v->friction);
 	cl->inv_w = 1 / bc_load_weight(ld);
 	cl->lifted = fabs(ld->lift_n) > 0;
 	cl->w_over_n = bc_load_weight(ld) / (bc_load_weight(ld) + ld->lift_n);
@@ -614,6 +614,10 @@ static bool quad_first_root(double c0, double c1, double c2, double umax, double
 {
 	double disc, q, r1, r2, r;
 
+	if (c0 >= 0) {
+		*u = 0; /* rounding left the segment's start at the lock already */
+		return true;
+	}
 	if (!(fabs(c2) > 0)) {
 		if (!(c1 > 0))
 			return false;
@@ -780,45 +784,39 @@ enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_l
 static enum bc_status efficiency_at_sens(const struct curve_load *cl, double mu, struct bc_mu_point *out)
 {
 	struct bc_ideal_point ip;
-	bool falling = false, beyond_liftoff = false;
-	double xi = BC_NAN, zlim = 0;
+	bool falling = false, beyond_liftoff = false, fall_axle[BC_MAX_AXLES];
+	double xi = BC_NAN, xlim = 0;
 	int i, lim = -1;
 
 	out->mu = mu;
 	out->rear_liftoff = false;
-	out->falling_load = false;
+	out->falling_load = out->first_falling = false;
 	if (bc_ideal_on_mu(cl->cv->v, cl->ld, mu, &ip, &falling) == BC_OK)
-		xi = (ip.front_force_n + ip.rear_force_n);
+		xi = ip.front_force_n + ip.rear_force_n; /* else no efficiency, the locks still */
 	for (i = 0; i < cl->cv->naxles; i++) {
-		double pa, x, z;
+		double pa, x;
 		bool f = false;
 
+		fall_axle[i] = false;
 		out->lock_pressure_pa[i] = BC_NAN;
 		out->efficiency_axle[i] = BC_NAN;
 		if (curve_lock_f(cl, i, mu, &pa, &x, &f) != BC_OK)
 			continue;
-		z = x * cl->inv_w;
-		if (z >= cl->z_lift) {
+		if (x * cl->inv_w >= cl->z_lift) {
 			beyond_liftoff = true;
 			continue;
 		}
+		fall_axle[i] = f;
 		falling |= f;
 		out->lock_pressure_pa[i] = pa;
 		out->efficiency_axle[i] = x / xi;
-		if (lim < 0 || x < zlim / cl->inv_w) {
+		if (lim < 0 || x < xlim) {
 			lim = i;
-			zlim = z;
+			xlim = x;
 		}
 	}
+	out->falling_load = falling;
 	out->limiting = lim < 0 ? 0 : lim;
-	if (falling || !isfinite(xi)) {
-		for (i = 0; i < cl->cv->naxles; i++)
-			out->lock_pressure_pa[i] = out->efficiency_axle[i] = BC_NAN;
-		out->falling_load = falling;
-		out->efficiency = out->z_max = BC_NAN;
-		out->limiting = 0;
-		return BC_ENOROOT;
-	}
 	if (lim < 0) {
 		if (beyond_liftoff) {
 			out->rear_liftoff = true;
@@ -830,8 +828,9 @@ static enum bc_status efficiency_at_sens(const struct curve_load *cl, double mu,
 		out->efficiency = out->z_max = BC_NAN;
 		return BC_ENOROOT;
 	}
+	out->first_falling = fall_axle[lim];
 	out->efficiency = out->efficiency_axle[lim];
-	out->z_max = zlim;
+	out->z_max = xlim * cl->inv_w;
 	return BC_OK;
 }
 
@@ -846,7 +845,7 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 		return efficiency_at_sens(cl, mu, out);
 	out->mu = mu;
 	out->rear_liftoff = false;
-	out->falling_load = false;
+	out->falling_load = out->first_falling = false;
 	for (i = 0; i < cl->cv->naxles; i++) {
 		double pa, x, z;
 
@@ -952,7 +951,7 @@ void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, co
 		/* the load sensitivity's efficiency needs each point's ideal X */
 		for (j = 0; j < n; j++) {
 			struct bc_mu_point p;
-			bool ok = efficiency_at_sens(&cl, mu[j], &p) == BC_OK;
+			bool ok = efficiency_at_sens(&cl, mu[j], &p) == BC_OK && !p.falling_load;
 
 			efficiency[j] = ok ? p.efficiency : BC_NAN;
 			z_max[j] = ok ? p.z_max : BC_NAN;
@@ -1032,7 +1031,7 @@ enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *
 	int j;
 
 	*falling = false;
-	if (!v->friction.has_load)
+	if (!bc_friction_by_load(&v->friction))
 		return bc_ideal_at(v, ld, mu * (w + ld->lift_n) / w, out);
 	if (bc_is_combination(v) || fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0)
 		return BC_EINVAL;

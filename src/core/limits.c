@@ -186,6 +186,8 @@ enum bc_status bc_unlocked_application(const struct bc_vehicle *v, const struct 
 	st = bc_efficiency_at_mu(v, ld, mu, &mp);
 	if (st != BC_OK)
 		return st;
+	if (mp.first_falling)
+		return BC_ENOROOT; /* the first lock past the peak of mu N (SPEC 4.17) */
 	if (mp.rear_liftoff) {
 		st = bc_pressure_for_force(v, mp.z_max * bc_load_weight(ld), &pa_lock);
 		if (st != BC_OK)

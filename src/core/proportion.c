@@ -20,7 +20,10 @@ enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_r
 	out->efficiency_front = out->efficiency_rear = BC_NAN;
 	p.falling_load = false;
 	out->falling_load = false;
-	if (r->mu > 0 && bc_efficiency_at_mu(v, ld, r->mu, &p) == BC_OK) {
+	p.first_falling = false;
+	/* the surface's mu times the tyres' friction factor at rest (SPEC 4.17) */
+	if (r->mu > 0 && bc_efficiency_at_mu(v, ld, r->mu * bc_friction_speed_factor(v, 0), &p) == BC_OK &&
+	    !p.first_falling) {
 		out->achieved_z = p.z_max;
 		out->locks_first = p.limiting;
 		out->efficiency_front = bc_support_efficiency(v, &p, BC_FRONT);
@@ -28,7 +31,7 @@ enum bc_status bc_requirement_eval(const struct bc_vehicle *v, const struct bc_r
 	} else {
 		out->achieved_z = 0; /* nothing brakes on this surface (or past the peak load) */
 		out->locks_first = BC_FRONT;
-		out->falling_load = p.falling_load;
+		out->falling_load = p.first_falling;
 	}
 	out->margin = out->achieved_z / r->z - 1;
 	out->pass = out->achieved_z >= r->z;

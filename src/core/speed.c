@@ -59,7 +59,7 @@ enum bc_status bc_load_at_speed(const struct bc_vehicle *v, const struct bc_load
 	t->moment_n = t->drag_n * (ld->h_m - t->drag_height_m) / L;
 	if (!(speed_mps >= 0) || !isfinite(speed_mps))
 		return BC_EINVAL;
-	if (!(fabs(t->lift_total_n) > 0) && !(fabs(t->moment_n) > 0))
+	if (!(fabs(t->lift_n[0]) > 0) && !(fabs(t->lift_n[1]) > 0) && !(fabs(t->moment_n) > 0))
 		return BC_OK; /* at rest, or no aero term moves a load */
 	if (bc_is_combination(v))
 		return BC_EINVAL;
@@ -206,8 +206,14 @@ int bc_driveline_locks(const struct bc_vehicle *v, const struct bc_load *ld, dou
 
 	/* the brakes off: the tyres carry the driveline's force alone */
 	bc_axle_loads(v, ld, v->drive_n, n, NULL);
-	for (j = 0; j < v->naxles; j++)
-		if (v->drive_n[j] > 0 && !(v->drive_n[j] <= mu * n[j]))
+	for (j = 0; j < v->naxles; j++) {
+		/* the lock limit mu N, or mu f_N N with a load sensitivity */
+		double lim = mu * n[j];
+
+		if (v->friction.has_load)
+			lim *= 1 + v->friction.sensitivity * (n[j] / v->friction.tyres[j] / v->friction.ref_load_n - 1);
+		if (v->drive_n[j] > 0 && !(v->drive_n[j] <= lim))
 			return j;
+	}
 	return -1;
 }

@@ -234,7 +234,8 @@ static enum bc_status capped_pressure(const struct bc_vehicle *v, const struct b
 				      enum bc_limited_by by, struct bc_check_result *out, double *pa)
 {
 	struct bc_application app;
-	enum bc_status st = bc_unlocked_application(v, ld, mu, p_max, by, &app);
+	/* the tyres' friction factor at rest (SPEC 4.17; 1 without one) */
+	enum bc_status st = bc_unlocked_application(v, ld, mu * bc_friction_speed_factor(v, 0), p_max, by, &app);
 	int i;
 
 	if (st != BC_OK)

@@ -157,6 +157,7 @@ static double dp45_step(const struct stop_sys *y, double t, const struct stop_st
 struct quad_ctx {
 	const struct stop_sys *y;
 	double stop_speed;        /* where F <= 0 stopped it */
+	bool no_force;            /* ... or the surface had no force there */
 };
 
 /* s, t, brake, rolling and drag energy per unit speed at speed sp */
@@ -169,6 +170,7 @@ static int quad_fn(const void *ctx, double sp, double *q)
 
 	if (!(f > 0) || !isfinite(f)) {
 		((struct quad_ctx *)c)->stop_speed = sp;
+		((struct quad_ctx *)c)->no_force = !isfinite(fb);
 		return -1;
 	}
 	q[0] = y->M * sp / f;
@@ -186,7 +188,7 @@ static int quad_fn(const void *ctx, double sp, double *q)
  * split at the declutch speed, where the force jumps. */
 static enum bc_status quad_phase(const struct stop_sys *y, double va, double vb, double *q, double *stop_speed)
 {
-	struct quad_ctx c = { y, BC_NAN };
+	struct quad_ctx c = { y, BC_NAN, false };
 	double tmp[6];
 	enum bc_status st;
 
@@ -205,14 +207,14 @@ static enum bc_status quad_phase(const struct stop_sys *y, double va, double vb,
 	if (!(va > vb))
 		return BC_OK;
 	/* both ends first: a force <= 0 at the lowest speed is the usual case */
-	if (quad_fn(&c, vb, tmp) || quad_fn(&c, va, tmp)) {
+	if (quad_fn(&c, va, tmp) || quad_fn(&c, vb, tmp)) {
 		*stop_speed = c.stop_speed;
-		return BC_ENOSTOP;
+		return c.no_force ? BC_ENOROOT : BC_ENOSTOP;
 	}
 	st = bc_quad_gk15(quad_fn, &c, vb, va, 6, 2, STOP_QUAD_RTOL, q);
 	if (st == BC_EINVAL) {
 		*stop_speed = c.stop_speed;
-		return BC_ENOSTOP;
+		return c.no_force ? BC_ENOROOT : BC_ENOSTOP;
 	}
 	return BC_OK; /* BC_ENOROOT: the budget spent, the best estimate kept */
 }
@@ -227,6 +229,7 @@ struct stop_track {
 	bool hit[EV_N];
 	double e_end; /* brake energy at the end */
 	double er_end, ed_end, ee_end; /* rolling, drag and driveline energy there */
+	double fail_speed;    /* the surface had no wheels-unlocked force at this speed */
 };
 
 /* Record a crossing inside the accepted step (t, x) -> (t + h, xn) by bisection
@@ -283,6 +286,12 @@ static enum bc_status integrate(const struct stop_sys *y, double t0, double t1,
 		if (t + h > t1)
 			h = t1 - t;
 		err = dp45_step(y, t, x, h, &xn);
+		if (!isfinite(err) || !isfinite(xn.v) || !isfinite(xn.s)) {
+			/* the surface's force is not a number here (SPEC 4.17: a lock
+			 * past the peak of mu N, or the driveline locking its wheels) */
+			tr->fail_speed = x->v;
+			return BC_ENOROOT;
+		}
 		if (err > STOP_RTOL && h > 1e-12 * (t1 - t0)) {
 			h *= fmax(0.1, 0.9 * pow(STOP_RTOL / err, 0.2));
 			continue;
@@ -352,7 +361,7 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		       const struct bc_stop_in *in, struct bc_stop_out *out)
 {
 	struct stop_sys y;
-	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0, 0, 0, 0 };
+	struct stop_track tr = { { 0 }, { 0 }, { 0 }, { false }, 0, 0, 0, 0, BC_NAN };
 	struct stop_state x = { 0, 0, 0, 0, 0, 0 };
 	double w = bc_load_weight(ld), theta = atan(in->grade);
 	double kinks[1 + 2 * BC_MAX_AXLES], t_full = 0, approx_delay = 0, t_first = BC_INF;
@@ -405,14 +414,16 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 			y.R += y.drive_n;
 		}
 	}
-	out->stop_speed_mps = BC_NAN;
+	out->stop_speed_mps = out->surface_fail_mps = BC_NAN;
 	out->limiting_initial = out->limiting_final = -1;
 	out->quadrature = y.surface || fabs(y.D4) > 0 || (y.gear > 0 && !y.drive_folded && y.declutch_mps < v0);
 	out->driveline_force_n = y.drive_n;
 	if (y.surface) {
 		y.fb = surface_force(&y, v0, &out->limiting_initial);
-		if (!isfinite(y.fb))
+		if (!isfinite(y.fb)) {
+			out->surface_fail_mps = v0;
 			return BC_ENOROOT;
+		}
 	}
 	y.nstate = in->energy_terms || y.surface || y.gear > 0 || fabs(y.D4) > 0 ? STOP_N : 3;
 	out->downforce_initial_n = y.lift_k * v0 * v0;
@@ -455,6 +466,8 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 	for (i = 0; i + 1 < nk && !(v0 <= v1); i++) {
 		if (kinks[i + 1] > kinks[i]) {
 			st = integrate(&y, kinks[i], kinks[i + 1], &x, &tr);
+			if (st == BC_ENOROOT)
+				out->surface_fail_mps = tr.fail_speed;
 			if (st != BC_OK)
 				return st;
 		}
@@ -478,6 +491,10 @@ enum bc_status bc_stop(const struct bc_vehicle *v, const struct bc_load *ld,
 		out->response_time_s = t_full;
 		out->response_distance_m = x.s;
 		st = quad_phase(&y, x.v, v1, q, &out->stop_speed_mps);
+		if (st == BC_ENOROOT) {
+			out->surface_fail_mps = out->stop_speed_mps;
+			out->stop_speed_mps = BC_NAN;
+		}
 		if (st != BC_OK)
 			return st;
 		out->braking_distance_m = q[0];

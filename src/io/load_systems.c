@@ -274,7 +274,7 @@ static int load_cop(const struct bc_ynode *n, struct bc_vehicle *v, struct bc_er
  * frontal_area), downforce_factor (K) or downforce {force, speed}; one
  * number split by balance or centre_of_pressure, a {front, rear} pair by
  * itself. F_L = K v^2, K = rho C_z A / 2. */
-static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double rho, struct bc_err *e)
+static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, struct bc_err *e)
 {
 	static const char *const forms[] = { "downforce_coefficient", "downforce_factor", "downforce" };
 	static const char *const fkeys[] = { "force", "speed" };
@@ -307,8 +307,11 @@ static int load_downforce(const struct bc_ynode *n, struct bc_vehicle *v, double
 			bc_err_at(e, &f->key_pos, "aero: 'downforce_coefficient' needs 'frontal_area' (its reference area)");
 			return -1;
 		}
+		double rho;
+
 		if (bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
-		    bc_ld_get_pair(n, forms[0], BC_DIM_NONE, R_ANY, k, &present, e))
+		    bc_ld_get_pair(n, forms[0], BC_DIM_NONE, R_ANY, k, &present, e) ||
+		    bc_ld_get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e))
 			return -1;
 		value = k[0];
 		to_k = 0.5 * rho * area;
@@ -378,9 +381,7 @@ int bc_ld_load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, struc
 	if (!n)
 		return 0;
 	d->has_aero = true;
-	if (bc_ld_check_keys(n, "aero", keys, NKEYS(keys), e) ||
-	    bc_ld_get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e) ||
-	    load_downforce(n, &d->v, rho, e))
+	if (bc_ld_check_keys(n, "aero", keys, NKEYS(keys), e) || load_downforce(n, &d->v, e))
 		return -1;
 	downforce = d->v.aero.downforce;
 	if (bc_ytree_get(n, "drag_height")) {
@@ -402,8 +403,10 @@ int bc_ld_load_aero(const struct bc_ynode *root, struct bc_vehicle_doc *d, struc
 	}
 	if (downforce && !bc_ytree_get(n, "drag_coefficient"))
 		return 0; /* a downforce alone: no drag */
+	/* the air density only where a coefficient needs it (as before 4.17) */
 	if (bc_ld_get_qty(n, "aero", "drag_coefficient", BC_DIM_NONE, 0, R_NONNEG, true, 0, &cd, e) ||
-	    bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e))
+	    bc_ld_get_qty(n, "aero", "frontal_area", BC_DIM_AREA, 0, R_NONNEG, true, 0, &area, e) ||
+	    bc_ld_get_qty(n, "aero", "air_density", BC_DIM_DENSITY, 0, R_POS, false, 1.225, &rho, e))
 		return -1;
 	d->v.drag_c_kg_per_m = 0.5 * rho * cd * area; /* C = rho Cd A / 2 */
 	return 0;

@@ -2094,5 +2094,33 @@ sed 's/^  race: .*/  gvwr: { mass: 300 kg, front_fraction: 0.47, cg_height: 0.25
 run_json "check at speed" "$T/cs.json" check "$T/pr.yaml" --standard fmvss135
 run_json "stop for check" "$T/cs2.json" stop "$T/pr.yaml" --load gvwr --speed 100km/h --mu 0.9 --pedal-force-limit 500N
 jcheck "check = stop at speed" "$T/cs.json" tests.0.value "$($JGET "$T/cs2.json" distance)" 1e-9
+# ---- SPEC 4.17: review regressions ----
+# a {front, rear} downforce whose parts cancel still moves the loads
+run_json "cancelling downforce" "$T/cd.json" bias $PF --speed 100km/h \
+	--set 'aero={drag_factor: 0.6496 kg/m, downforce_coefficient: {front: 1.5, rear: -1.5}, frontal_area: 1 m^2}'
+awk -v s="$($JGET "$T/cd.json" rows.0.ideal_front_share)" 'BEGIN { exit !(s > 0.8) }' && ok || bad "cancelling downforce ignored"
+# a sensitivity of 0 is constant friction, past the ideal point's lift-off too
+for mu in 3.5 4; do
+	bc efficiency $MIT --vs-mu --mu-max $mu --mu-step $mu --set 'friction={speed: {table: [[0 km/h, 1]]}}' -f json >"$T/z0.json"
+	run_json "sens 0 mu $mu" "$T/z1.json" efficiency $MIT --vs-mu --mu-max $mu --mu-step $mu \
+		--set 'friction={load: {reference_load: 1000 N, sensitivity: 0}}'
+	jcheck "sens 0 z_max mu $mu" "$T/z1.json" rows.0.z_max "$($JGET "$T/z0.json" rows.0.z_max)" 1e-9
+done
+# a single result needs only its first lock below the peak: the front locks
+# first below it, the ideal point lies past it (the rows are null, stop is not)
+run_json "first lock below the peak" "$T/fl.json" stop $MIT --set loads.race.mass=700kg --mu 1.5 --speed 50km/h
+jcheck "first lock below the peak" "$T/fl.json" distance 10.977438 1e-5
+bc efficiency $MIT --set loads.race.mass=700kg --vs-mu --mu-max 1.5 --mu-step 1.5 -f json >"$T/fl2.json" 2>/dev/null
+jstr "its row is null" "$T/fl2.json" rows.0.falling_load true
+# an air density beside drag_factor is not read (as before SPEC 4.17)
+sed 's/^aero: .*/aero: { drag_factor: 0.00935 lbf*s^2\/ft^2, air_density: 0 kg\/m^3 }/' vehicles/gillespie-light-truck.yaml >"$T/glt.yaml"
+run_json "air density unread" "$T/glt.json" show "$T/glt.yaml"
+# a lock the surface cannot hold during the response phase is an error, not nulls
+expect_usage "driveline locks mid-stop" "lock on the engine" stop $PF --speed 40km/h --mu 1 --gear 1 --rise-time 3s \
+	--set 'friction={speed: {slope: -0.01 s/m}}' --set 'driveline={driven: rear, engine_braking: 282 N*m, gear_ratios: [1]}'
+# --no-aero: the brake force at v0 is the axles' own, without downforce
+run_json "no-aero at v0" "$T/na.json" stop $PF --mu 1.4 --speed 110km/h --no-aero \
+	--set 'friction={speed: {table: [[0 km/h, 1], [200 km/h, 0.88]]}}'
+jcheck "no-aero at v0" "$T/na.json" brake_force "$(awk -v a="$($JGET "$T/na.json" axles.0.force)" -v b="$($JGET "$T/na.json" axles.1.force)" 'BEGIN { printf "%.12g", a + b }')" 1e-6
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

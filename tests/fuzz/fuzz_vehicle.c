@@ -243,8 +243,8 @@ static void exercise(const struct bc_vehicle *v)
 			mu = 0.1 + 0.3 * k;
 			if (bc_efficiency_at_mu(v, ld, mu, &mp) == BC_OK && !(mp.z_max <= mu * fmax * (1 + 1e-9)))
 				abort();
-			if (mp.falling_load && isfinite(mp.z_max))
-				abort(); /* past the peak load every lock value is null */
+			if (mp.falling_load && !v->friction.has_load)
+				abort(); /* only a load sensitivity has a peak load */
 			bc_lockup_lines(v, ld, mu, &lk);
 			bc_ideal_at(v, ld, mu, &ip);
 		}
