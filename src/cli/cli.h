@@ -168,6 +168,8 @@ void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_spe
 int bc_cli_gear_opt(struct bc_cli *c, const char *opt, const char *arg, int *gear);
 int bc_cli_gear_check(struct bc_cli *c, int gear);
 int bc_cli_gear_locks(struct bc_cli *c, const struct bc_vehicle *v, int gear, double mu, double v_hi, double v_lo);
+/* --mu 0.3,0.81: values in [1e-6, 10] appended to mu[*n], at most max. */
+int bc_cli_mu_list(struct bc_cli *c, const char *arg, double *mu, size_t max, size_t *n);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
 
 /* Subcommands. */

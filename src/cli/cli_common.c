@@ -416,3 +416,28 @@ void bc_cli_axle_table(struct bc_cli *c, struct bc_onode *row, const char *const
 			bc_out_num(d, r, keys[k], keys[k], qty[k], 4, cols[k][i]);
 	}
 }
+
+int bc_cli_mu_list(struct bc_cli *c, const char *arg, double *mu, size_t max, size_t *n)
+{
+	char buf[512], *tok, *save = NULL;
+
+	if (strlen(arg) >= sizeof buf) {
+		bc_err_set(&c->e, "--mu: list too long");
+		return -1;
+	}
+	memcpy(buf, arg, strlen(arg) + 1);
+	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+		if (*n >= max) {
+			bc_err_set(&c->e, "--mu: at most %zu values", max);
+			return -1;
+		}
+		if (bc_cli_num(c, "--mu", tok, 1e-6, 10, &mu[*n]))
+			return -1;
+		(*n)++;
+	}
+	if (!*n) {
+		bc_err_set(&c->e, "--mu: give a comma-separated list, e.g. 0.3,0.81");
+		return -1;
+	}
+	return 0;
+}

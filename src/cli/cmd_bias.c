@@ -31,38 +31,14 @@ struct bias_args {
 	int gear;
 };
 
-static int parse_mu(struct bc_cli *c, const char *arg, struct bias_args *a)
-{
-	char buf[512], *tok, *save = NULL;
-
-	if (strlen(arg) >= sizeof buf) {
-		bc_err_set(&c->e, "--mu: list too long");
-		return -1;
-	}
-	memcpy(buf, arg, strlen(arg) + 1);
-	a->nmu = 0;
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-		if (a->nmu >= BIAS_MAX_MU) {
-			bc_err_set(&c->e, "--mu: at most %d values", BIAS_MAX_MU);
-			return -1;
-		}
-		if (bc_cli_num(c, "--mu", tok, 1e-6, 10, &a->mu[a->nmu]))
-			return -1;
-		a->nmu++;
-	}
-	if (!a->nmu) {
-		bc_err_set(&c->e, "--mu: give a comma-separated list, e.g. 1.0,1.4");
-		return -1;
-	}
-	return 0;
-}
-
 static int bias_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct bias_args *a = state;
 
 	switch (id) {
-	case O_MU: return parse_mu(c, arg, a);
+	case O_MU:
+		a->nmu = 0; /* --mu replaces the default (an option comes once) */
+		return bc_cli_mu_list(c, arg, a->mu, BIAS_MAX_MU, &a->nmu);
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
 	case O_SPEED_MAX: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_max_mps);
 	case O_SPEED_STEP: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_step_mps);

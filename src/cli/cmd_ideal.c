@@ -22,32 +22,6 @@ struct ideal_args {
 	size_t nmu;
 };
 
-/* --mu 0.3,0.81 */
-static int parse_mu_list(struct bc_cli *c, const char *arg, struct ideal_args *a)
-{
-	char buf[512], *tok, *save = NULL;
-
-	if (strlen(arg) >= sizeof buf) {
-		bc_err_set(&c->e, "--mu: list too long");
-		return -1;
-	}
-	memcpy(buf, arg, strlen(arg) + 1);
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-		if (a->nmu >= MAX_MU) {
-			bc_err_set(&c->e, "--mu: at most %d values", MAX_MU);
-			return -1;
-		}
-		if (bc_cli_num(c, "--mu", tok, 1e-6, 10, &a->mu[a->nmu]))
-			return -1;
-		a->nmu++;
-	}
-	if (!a->nmu) {
-		bc_err_set(&c->e, "--mu: give a comma-separated list, e.g. 0.3,0.81");
-		return -1;
-	}
-	return 0;
-}
-
 static int ideal_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
 {
 	struct ideal_args *a = state;
@@ -55,7 +29,7 @@ static int ideal_opt(struct bc_cli *c, void *state, int id, const char *opt, con
 	switch (id) {
 	case O_ZMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_max);
 	case O_ZSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->z_step);
-	case O_MU: return parse_mu_list(c, arg, a);
+	case O_MU: return bc_cli_mu_list(c, arg, a->mu, MAX_MU, &a->nmu);
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
 	default: return 0;
 	}
