@@ -1,5 +1,6 @@
 /* Physics core: golden numbers from the seeds and property tests. */
 #include <math.h>
+#include <string.h>
 
 #include "bc_core.h"
 #include "bc_test.h"
@@ -43,6 +44,7 @@ static struct bc_vehicle share_car(struct bc_load *ld, double mass, double front
 
 	v.wheelbase_m = L;
 	bc_two_axle_layout(&v);
+	memset(ld, 0, sizeof *ld);
 	ld->name = "x";
 	ld->mass_kg = mass;
 	ld->static_n[0] = front_frac * mass * BC_G0;
