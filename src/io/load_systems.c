@@ -591,6 +591,7 @@ int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, 
 	const struct bc_ynode *n, *dr, *ts, *gr, *c;
 	const struct bc_ynode *names[BC_MAX_AXLES];
 	double split[BC_MAX_AXLES], sum = 0;
+	bool named[BC_MAX_AXLES] = { false };
 	int nd = 0, i, j;
 
 	if (bc_ld_get_map(root, "driveline", &n, e))
@@ -659,10 +660,11 @@ int bc_ld_load_driveline(const struct bc_ynode *root, struct bc_vehicle_doc *d, 
 			bc_err_at(e, &names[i]->pos, "driveline.driven: no axle named '%.40s'", names[i]->value);
 			return -1;
 		}
-		if (dl->split[j] > 0) {
+		if (named[j]) {
 			bc_err_at(e, &names[i]->pos, "driveline.driven: '%.40s' named twice", names[i]->value);
 			return -1;
 		}
+		named[j] = true;
 		dl->split[j] = split[i]; /* a 0 share drives nothing */
 	}
 	if (gr->type != BC_Y_SEQ || !gr->child) {
