@@ -42,6 +42,20 @@ brakes:
              efficiency: 0.8 }
     emergency: { torque: 14.56 kN*m, clearance_time: 0.2941 s, rise_time: 1.1717 s }
     chamber_volume: 135 in^3   # ASSUMED: FMVSS 121 Table V type 36, 135 in^3 (see air_system)
+    # Brake temperatures (SPEC 4.16). From Tables 1-2: drum radius 254 mm,
+    # lining 152 mm wide less the 21 mm groove, so the rubbed area is 2 pi x
+    # 0.254 x 0.131 = 0.209 m^2. ASSUMED: a cast-iron drum wall 20 mm thick
+    # over the lining width plus 30 mm (182 mm): 2 pi x 0.264 x 0.02 x 0.182
+    # m^3 x 7288 kg/m^3 = 44 kg, outer diameter 548 mm, outer surface 2 pi x
+    # 0.274 x 0.182 = 0.313 m^2 cooled by the correlation; the PC-BRAKE
+    # example's cast iron (c 0.1 BTU/lbm/F, k 28 BTU/(h ft F), rho 455
+    # lbm/ft^3). The paper gives no lining properties, emissivity or fade:
+    # gamma is 1 (all heat to the drum, the conservative bound).
+    thermal:
+      rotor: { mass: 44 kg, specific_heat: 0.1 BTU/lbm/degF, density: 455 lbm/ft^3,
+               conductivity: 28 BTU/h/ft/degF, diameter: 548 mm, thickness: 20 mm,
+               swept_area: 0.209 m^2 }
+      convection: { area: 0.313 m^2 }
   rear:
     type: s-cam-drum
     count: 2
@@ -55,6 +69,13 @@ brakes:
              efficiency: 0.8 }
     emergency: { torque: 25.58 kN*m, clearance_time: 0.3055 s, rise_time: 1.4344 s }
     chamber_volume: 135 in^3   # ASSUMED: FMVSS 121 Table V type 36, 135 in^3 (see air_system)
+    # As the front, lining 190 mm less 21 mm: 2 pi x 0.254 x 0.169 = 0.270
+    # m^2; ASSUMED wall over 220 mm: 53 kg, outer 0.379 m^2.
+    thermal:
+      rotor: { mass: 53 kg, specific_heat: 0.1 BTU/lbm/degF, density: 455 lbm/ft^3,
+               conductivity: 28 BTU/h/ft/degF, diameter: 548 mm, thickness: 20 mm,
+               swept_area: 0.270 m^2 }
+      convection: { area: 0.379 m^2 }
 wet_road_valve: 0.5
 retarder: { deceleration: 0.048 g, speed: 38.85 km/h }
 rolling_resistance: 0.015

@@ -53,7 +53,7 @@ struct bc_optset {
 extern const struct bc_optset bc_global_optset;
 extern const struct bc_optset bc_show_optset, bc_stop_optset, bc_ideal_optset, bc_efficiency_optset,
 	bc_proportion_optset, bc_booster_optset, bc_size_optset, bc_retarder_optset, bc_check_optset, bc_diagram_optset,
-	bc_simulate_optset, bc_air_optset, bc_bias_optset;
+	bc_simulate_optset, bc_air_optset, bc_bias_optset, bc_thermal_optset;
 
 /* An option that may be given more than once (its id carries this bit). */
 #define BC_OPT_MULTI 0x100
@@ -186,5 +186,6 @@ int cmd_diagram(struct bc_cli *c, int argc, char **argv);
 int cmd_simulate(struct bc_cli *c, int argc, char **argv);
 int cmd_air(struct bc_cli *c, int argc, char **argv);
 int cmd_bias(struct bc_cli *c, int argc, char **argv);
+int cmd_thermal(struct bc_cli *c, int argc, char **argv);
 
 #endif

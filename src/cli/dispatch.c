@@ -71,6 +71,16 @@ static const struct bc_cmd commands[] = {
 	  "       [--gear N] [--match-speed V --match-mu MU]\n", &bc_bias_optset },
 	{ "air", cmd_air, "air reserve over repeated full applications, FMVSS 121 reservoir ratio",
 	  "brakecalc air VEHICLE.yaml [--pressure P] [--applications N]\n", &bc_air_optset },
+	{ "thermal", cmd_thermal, "brake temperatures: a stop, a fade test, a cycle or a descent, and fade's cost",
+	  "brakecalc thermal VEHICLE.yaml --speed V (--decel D | --force F | --pressure P | --pedal-force F)\n"
+	  "       [--final-speed V] [--stops N --interval T [--hold] [--cooling-speed V]] [--t-end T]\n"
+	  "brakecalc thermal VEHICLE.yaml --cycle FILE.csv [--hold] [--cooling-speed V]\n"
+	  "brakecalc thermal VEHICLE.yaml --descent --speed V --grade G (--distance X | --time T) [--no-retarder]\n"
+	  "brakecalc thermal VEHICLE.yaml --preset ece-r13-type1|ece-r13-type2|ece-r13-type2a\n"
+	  "       [--category M1..N3] [--max-speed V]\n"
+	  "       [--hot-stop V [--hot-pressure P | --hot-pedal-force F]] [--ambient T] [--initial-temperature T]\n"
+	  "       [--slip S] [--no-fade] [--no-aero] [--no-rolling] [--gear N] [--clearance-time T]\n"
+	  "       [--rise-time T] [--every T]\n", &bc_thermal_optset },
 };
 
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

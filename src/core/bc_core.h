@@ -23,5 +23,6 @@
 #include "bc_montecarlo.h"
 #include "bc_booster.h"
 #include "bc_plot.h"
+#include "bc_thermal.h"
 
 #endif

@@ -6,7 +6,7 @@
 
 /* dx/dt at (t, x) into dxdt (n components, the caller's n). */
 typedef void (*bc_ode_fn)(const void *ctx, double t, const double *x, double *dxdt);
-#define BC_ODE_MAX (8 + 2 * BC_MAX_AXLES) /* simulate: speed, distance, 6 energies, a wheel and a slip per axle */
+#define BC_ODE_MAX (8 + 5 * BC_MAX_AXLES) /* simulate: speed, distance, 6 energies, a wheel and a slip per axle; thermal: 7 and 5 per axle */
 /* One embedded Dormand-Prince 5(4) step of length h from (t, x), n <= BC_ODE_MAX:
  * the fifth-order result in out, and the error estimate
  * max |e_i| / (max(|x_i|, |out_i|) + atol_i) over the components whose atol is

@@ -62,6 +62,9 @@ struct bc_load {
 	double lift_n;
 };
 
+/* ECE vehicle categories (SPEC 4.16's `category`). */
+enum bc_category { BC_CAT_NONE = 0, BC_CAT_M1, BC_CAT_M2, BC_CAT_M3, BC_CAT_N1, BC_CAT_N2, BC_CAT_N3 };
+
 enum bc_brake_type { BC_BRAKE_GAIN = 0, BC_BRAKE_DISC, BC_BRAKE_DRUM, BC_BRAKE_SCAM };
 enum bc_shoe_kind { BC_SHOE_LEADING = 0, BC_SHOE_TRAILING };
 enum bc_shoe_layout { BC_SHOES_LEADING_TRAILING = 0, BC_SHOES_TWO_LEADING, BC_SHOES_TWO_TRAILING };
@@ -116,6 +119,31 @@ struct bc_spring {
 	bool present;
 	double torque_nm;        /* per brake */
 	struct bc_response response;
+};
+
+/* One brake's thermal model (SPEC 4.16): a lumped rotor heated by its share
+ * gamma of the brake's work, cooled by convection and radiation; an optional
+ * fade table of gain factor (or lining friction) against bulk temperature.
+ * Optional sizes are 0 when absent. Temperatures in K. */
+#define BC_MAX_FADE_ROWS 16
+enum bc_gamma_source { BC_GAMMA_DEFAULT = 0, BC_GAMMA_GIVEN, BC_GAMMA_PAD };
+enum bc_convection { BC_CONV_NONE = 0, BC_CONV_HA, BC_CONV_H, BC_CONV_CORRELATION };
+struct bc_thermal {
+	bool present;
+	double mass_kg, specific_heat;      /* rotor: J/(kg K) */
+	double density, conductivity;       /* rotor: kg/m^3, W/(m K) (surface estimate) */
+	double diameter_m, thickness_m, swept_area_m2;
+	int faces;                          /* rubbed faces: 2 (disc) or 1 (drum) */
+	bool has_pad;
+	double pad_density, pad_specific_heat, pad_conductivity;
+	double heat_partition;              /* gamma, resolved */
+	enum bc_gamma_source gamma_source;
+	enum bc_convection conv;
+	double hA_w_per_k, h_w_per_m2k, conv_area_m2, h_still_w_per_m2k;
+	double emissivity, rad_area_m2;     /* emissivity 0: no radiation */
+	int nfade;                          /* rows; 0: no fade */
+	bool fade_friction;                 /* rows are lining friction, not gain factors */
+	double fade_t_k[BC_MAX_FADE_ROWS], fade_v[BC_MAX_FADE_ROWS];
 };
 
 /* Brakes of one axle. gain_m3 is torque per pressure of one brake (N*m/Pa = m^3). */
@@ -319,8 +347,16 @@ struct bc_vehicle {
 	const struct bc_requirement *reqs;
 	size_t nreqs;
 	struct bc_air_system air;
+	/* SPEC 4.16: the ambient temperature (K), the vehicle category (ECE:
+	 * BC_CAT_NONE without the key) and its maximum speed (0: not given) */
+	double ambient_k;
+	int category;
+	double max_speed_mps;
 	int nunits;               /* a combination: 2 .. BC_MAX_UNITS; 0 a single vehicle */
 	struct bc_unit unit[BC_MAX_UNITS];
+	/* each axle's brake thermal model (SPEC 4.16), kept out of struct
+	 * bc_axle, whose fields the distribution loops read */
+	struct bc_thermal thermal[BC_MAX_AXLES];
 };
 /* A combination of units (SPEC 4.15), not one vehicle. */
 static inline bool bc_is_combination(const struct bc_vehicle *v)

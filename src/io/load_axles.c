@@ -205,7 +205,7 @@ static int load_brake_spec(const struct bc_ynode *ax, const char *ctx, struct bc
 {
 	static const char *const keys[] = { "count", "gain", "type", "piston_diameter", "pistons",
 					    "effective_radius", "pad_friction", "brake_factor", "shoes",
-					    "pushout_pressure", "emergency", "chamber_volume" };
+					    "pushout_pressure", "emergency", "chamber_volume", "thermal" };
 	const struct bc_ynode *tn, *gn;
 	enum bc_status st;
 
@@ -636,7 +636,7 @@ static int axle_extras_of(const struct bc_ynode *l, struct bc_vehicle_doc *d, in
 		}
 		snprintf(ctx, sizeof ctx, "axles.%s", a->name);
 		if ((k = bc_ytree_get(c, "wheel_inertia"))) {
-			static const struct bc_dim DIM_INERTIA = { 2, 1, 0, 0 }; /* kg m^2 */
+			static const struct bc_dim DIM_INERTIA = { 2, 1, 0, 0, 0 }; /* kg m^2 */
 
 			if (bc_ld_node_qty(k, DIM_INERTIA, 0, &d->sim.inertia[i], e) ||
 			    bc_ld_check_range(k, d->sim.inertia[i], R_POS, e))

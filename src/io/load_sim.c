@@ -7,8 +7,8 @@
 #include "units.h"
 #include "vehicle_load_int.h"
 
-static const struct bc_dim DIM_INERTIA = { 2, 1, 0, 0 };      /* kg m^2 */
-static const struct bc_dim DIM_PRESSURE_RATE = { -1, 1, -3, 0 }; /* Pa/s */
+static const struct bc_dim DIM_INERTIA = { 2, 1, 0, 0, 0 };      /* kg m^2 */
+static const struct bc_dim DIM_PRESSURE_RATE = { -1, 1, -3, 0, 0 }; /* Pa/s */
 
 int bc_ld_load_one_tyre(const struct bc_ynode *n, const char *ctx, struct bc_tyre *t, struct bc_err *e)
 {

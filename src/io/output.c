@@ -39,7 +39,19 @@ static const struct {
 	[BC_Q_PRESS_PER_FORCE] = { "kPa/N", 1e3, "psi/lbf", PSI_PA / LBF_N },
 	[BC_Q_ACCEL_PER_FORCE] = { "m/s^2/N", 1, "ft/s^2/lbf", FT_M / LBF_N },
 	[BC_Q_TORQUE] = { "N*m", 1, "lbf*ft", LBF_N * FT_M },
+	[BC_Q_TEMP] = { "degC", 1, "degF", 5.0 / 9 },      /* offsets: bc_qty_display */
+	[BC_Q_HEAT] = { "kJ", 1e3, "BTU", 1055.05585262 }, /* heat (SPEC 4.16) */
 };
+
+double bc_qty_display(enum bc_qty q, enum bc_units u, double si_value)
+{
+	double per;
+
+	bc_qty_unit(q, u, &per);
+	if (q == BC_Q_TEMP) /* K to degC, or to degF: (K - 273.15) 9/5 + 32 */
+		return u == BC_UNITS_US ? (si_value - 273.15) / per + 32 : si_value - 273.15;
+	return si_value / per;
+}
 
 const char *bc_qty_unit(enum bc_qty q, enum bc_units u, double *si_per_unit)
 {
@@ -328,6 +340,12 @@ void bc_out_json_only(struct bc_onode *obj)
 		obj->last->json_only = true;
 }
 
+void bc_out_table_only(struct bc_onode *obj)
+{
+	if (obj && obj->last)
+		obj->last->table_only = true;
+}
+
 struct bc_onode *bc_out_arr(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label)
 {
 	return add(d, obj, BC_O_ARR, key, label);
@@ -372,6 +390,14 @@ static void json_num(FILE *f, double x)
 	fputs(buf, f);
 }
 
+/* The next node at or after c that JSON shows (not a table's own column). */
+static const struct bc_onode *json_shown(const struct bc_onode *c)
+{
+	while (c && c->table_only)
+		c = c->next;
+	return c;
+}
+
 static void json_node(FILE *f, const struct bc_onode *n, int ind)
 {
 	const struct bc_onode *c;
@@ -383,17 +409,17 @@ static void json_node(FILE *f, const struct bc_onode *n, int ind)
 	case BC_O_OBJ:
 	case BC_O_ARR:
 		fputc(n->t == BC_O_OBJ ? '{' : '[', f);
-		for (c = n->child; c; c = c->next) {
+		for (c = json_shown(n->child); c; c = json_shown(c->next)) {
 			fprintf(f, "\n%*s", ind + 2, "");
 			if (n->t == BC_O_OBJ) {
 				json_str(f, c->key);
 				fputs(": ", f);
 			}
 			json_node(f, c, ind + 2);
-			if (c->next)
+			if (json_shown(c->next))
 				fputc(',', f);
 		}
-		if (n->child)
+		if (json_shown(n->child))
 			fprintf(f, "\n%*s", ind, "");
 		fputc(n->t == BC_O_OBJ ? '}' : ']', f);
 		break;
@@ -413,9 +439,10 @@ static void cell_text(char *buf, size_t len, const struct bc_onode *n, enum bc_u
 		} else {
 			bc_qty_unit(n->q, u, &per);
 			if (exact)
-				bc_fmt_double(buf, len, n->num / per);
+				bc_fmt_double(buf, len, n->q == BC_Q_TEMP ? bc_qty_display(n->q, u, n->num) : n->num / per);
 			else
-				snprintf(buf, len, "%.*f", n->prec, n->num / per);
+				snprintf(buf, len, "%.*f", n->prec,
+					 n->q == BC_Q_TEMP ? bc_qty_display(n->q, u, n->num) : n->num / per);
 		}
 		break;
 	case BC_O_STR: snprintf(buf, len, "%s", n->str ? n->str : (exact ? "" : "-")); break;

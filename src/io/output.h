@@ -12,7 +12,7 @@ enum bc_qty {
 	BC_Q_NONE, BC_Q_COUNT, BC_Q_Z, BC_Q_PERCENT, BC_Q_LENGTH, BC_Q_SHORT, BC_Q_MASS,
 	BC_Q_FORCE, BC_Q_PRESSURE, BC_Q_SPEED, BC_Q_ACCEL, BC_Q_TIME, BC_Q_ENERGY, BC_Q_POWER,
 	BC_Q_GAIN, BC_Q_DRAG, BC_Q_VOLUME, BC_Q_PRESS_PER_FORCE, BC_Q_ACCEL_PER_FORCE,
-	BC_Q_TORQUE, BC_Q_NQTY
+	BC_Q_TORQUE, BC_Q_TEMP, BC_Q_HEAT, BC_Q_NQTY
 };
 enum bc_units { BC_UNITS_SI, BC_UNITS_US };
 enum bc_format { BC_FMT_TABLE, BC_FMT_CSV, BC_FMT_JSON };
@@ -28,6 +28,7 @@ struct bc_onode {
 	signed char prec;
 	bool b;
 	bool json_only;    /* tables and CSV leave it out */
+	bool table_only;   /* JSON leaves it out (a table's flattened column) */
 	char *key;
 	const char *label; /* static text */
 	struct bc_onode *next;
@@ -69,12 +70,17 @@ struct bc_onode *bc_out_row(struct bc_doc *d, struct bc_onode *arr);
 /* Mark obj's last member as JSON only: tables and CSV leave it out (a key
  * added to a contract whose table and CSV bytes must not change). */
 void bc_out_json_only(struct bc_onode *obj);
+/* Mark obj's last member as tables' and CSV's only: JSON has it nested. */
+void bc_out_table_only(struct bc_onode *obj);
 
 /* Render. Returns 0, or -1 when the document ran out of memory. */
 int bc_doc_write(FILE *f, const struct bc_doc *d, enum bc_format fmt, enum bc_units u);
 
-/* Display unit of a quantity kind: symbol and SI value of one display unit. */
+/* Display unit of a quantity kind: symbol and SI value of one display unit
+ * (BC_Q_TEMP, an absolute temperature, also has an offset: bc_qty_display). */
 const char *bc_qty_unit(enum bc_qty q, enum bc_units u, double *si_per_unit);
+/* An SI value in the display unit: (x - offset) / si_per_unit. */
+double bc_qty_display(enum bc_qty q, enum bc_units u, double si_value);
 /* Shortest "%.Ng" that reads back as the same double. */
 void bc_fmt_double(char *buf, size_t len, double x);
 

@@ -7,7 +7,8 @@
 #include "bc_core.h"
 #include "units.h"
 
-#define D(l, m, t, a) { l, m, t, a }
+#define D(l, m, t, a) { l, m, t, a, 0 }
+#define DK(l, m, t, k) { l, m, t, 0, k }
 const struct bc_dim BC_DIM_NONE = D(0, 0, 0, 0), BC_DIM_LENGTH = D(1, 0, 0, 0),
 		    BC_DIM_MASS = D(0, 1, 0, 0), BC_DIM_TIME = D(0, 0, 1, 0),
 		    BC_DIM_FORCE = D(1, 1, -2, 0), BC_DIM_PRESSURE = D(-1, 1, -2, 0),
@@ -15,7 +16,10 @@ const struct bc_dim BC_DIM_NONE = D(0, 0, 0, 0), BC_DIM_LENGTH = D(1, 0, 0, 0),
 		    BC_DIM_GAIN = D(3, 0, 0, 0), BC_DIM_VOLUME = D(3, 0, 0, 0),
 		    BC_DIM_AREA = D(2, 0, 0, 0), BC_DIM_DENSITY = D(-3, 1, 0, 0),
 		    BC_DIM_DRAG = D(-1, 1, 0, 0), BC_DIM_INV_SPEED2 = D(-2, 0, 2, 0), BC_DIM_ENERGY = D(2, 1, -2, 0),
-		    BC_DIM_POWER = D(2, 1, -3, 0), BC_DIM_ANGLE = D(0, 0, 0, 1);
+		    BC_DIM_POWER = D(2, 1, -3, 0), BC_DIM_ANGLE = D(0, 0, 0, 1),
+		    BC_DIM_TEMPERATURE = DK(0, 0, 0, 1), BC_DIM_SPECIFIC_HEAT = DK(2, 0, -2, -1),
+		    BC_DIM_CONDUCTIVITY = DK(1, 1, -3, -1), BC_DIM_HTC = DK(0, 1, -3, -1),
+		    BC_DIM_CONDUCTANCE = DK(2, 1, -3, -1);
 
 /* Conversion factors to SI: BC_INCH_M ... BC_MILE_M in bc_vehicle.h. */
 
@@ -59,11 +63,15 @@ static const struct unit_sym unit_table[] = {
 	{ "W", D(2, 1, -3, 0), 1.0 },
 	{ "kW", D(2, 1, -3, 0), 1e3 },
 	{ "hp", D(2, 1, -3, 0), 550.0 * BC_FOOT_M * BC_LBF_N }, /* 550 ft*lbf/s */
+	{ "BTU", D(2, 1, -2, 0), BC_BTU_J },                 /* International Table (SPEC 4.16) */
+	{ "K", DK(0, 0, 0, 1), 1.0 },                        /* as an interval; absolute: see below */
+	{ "degC", DK(0, 0, 0, 1), 1.0 },
+	{ "degF", DK(0, 0, 0, 1), 5.0 / 9.0 },
 };
 
 bool bc_dim_eq(struct bc_dim a, struct bc_dim b)
 {
-	return a.L == b.L && a.M == b.M && a.T == b.T && a.A == b.A;
+	return a.L == b.L && a.M == b.M && a.T == b.T && a.A == b.A && a.K == b.K;
 }
 
 void bc_dim_name(struct bc_dim d, char *buf, size_t len)
@@ -81,9 +89,13 @@ void bc_dim_name(struct bc_dim d, char *buf, size_t len)
 		{ &BC_DIM_DRAG, "a drag factor (force*time^2/length^2)" },
 		{ &BC_DIM_INV_SPEED2, "a coefficient per speed squared (time^2/length^2)" },
 		{ &BC_DIM_ENERGY, "an energy or a torque (N*m)" },    { &BC_DIM_POWER, "a power" },
-		{ &BC_DIM_ANGLE, "an angle" },
+		{ &BC_DIM_ANGLE, "an angle" },      { &BC_DIM_TEMPERATURE, "a temperature" },
+		{ &BC_DIM_SPECIFIC_HEAT, "a specific heat (energy/mass/temperature)" },
+		{ &BC_DIM_CONDUCTIVITY, "a thermal conductivity (power/length/temperature)" },
+		{ &BC_DIM_HTC, "a heat-transfer coefficient (power/area/temperature)" },
+		{ &BC_DIM_CONDUCTANCE, "a thermal conductance (power/temperature)" },
 	};
-	static const struct bc_dim inertia = { 2, 1, 0, 0 }, rate = { -1, 1, -3, 0 };
+	static const struct bc_dim inertia = { 2, 1, 0, 0, 0 }, rate = { -1, 1, -3, 0, 0 };
 	size_t i;
 
 	for (i = 0; i < sizeof names / sizeof names[0]; i++)
@@ -95,6 +107,8 @@ void bc_dim_name(struct bc_dim d, char *buf, size_t len)
 		snprintf(buf, len, "a moment of inertia (mass*length^2)");
 	else if (bc_dim_eq(d, rate))
 		snprintf(buf, len, "a pressure rate (pressure/time)");
+	else if (d.K)
+		snprintf(buf, len, "m^%d kg^%d s^%d rad^%d K^%d", d.L, d.M, d.T, d.A, d.K);
 	else
 		snprintf(buf, len, "m^%d kg^%d s^%d rad^%d", d.L, d.M, d.T, d.A);
 }
@@ -181,6 +195,7 @@ static void dim_add(struct bc_dim *d, struct bc_dim u, int power)
 	d->M = (signed char)(d->M + u.M * power);
 	d->T = (signed char)(d->T + u.T * power);
 	d->A = (signed char)(d->A + u.A * power);
+	d->K = (signed char)(d->K + u.K * power);
 }
 
 /* unit-expr = factor { ('*' | ' ' | '/') factor }, factor = symbol ['^' int] */
@@ -263,6 +278,42 @@ static int parse_units(const char *p, bool mass_context, struct bc_dim *dim, dou
 	return 0;
 }
 
+/* An absolute temperature: the number x and its whole unit p (SPEC 4.16). */
+static int absolute_temperature(const char *s, double x, const char *p, double *out, char *why, size_t whylen)
+{
+	double k;
+
+	if (*p == '\0' || strcmp(p, "K") == 0) {
+		k = x;
+	} else if (strcmp(p, "degC") == 0) {
+		k = x + 273.15;
+	} else if (strcmp(p, "degF") == 0) {
+		k = (x - 32) * 5.0 / 9.0 + 273.15;
+	} else {
+		struct bc_dim got;
+		double f;
+
+		if (parse_units(p, false, &got, &f, why, whylen) != 0)
+			return -1;
+		if (!bc_dim_eq(got, BC_DIM_TEMPERATURE)) {
+			char gn[80];
+
+			bc_dim_name(got, gn, sizeof gn);
+			snprintf(why, whylen, "expected a temperature, got %s ('%.40s')", gn, s);
+		} else {
+			snprintf(why, whylen, "a temperature takes K, degC or degF as its whole unit, got '%.40s'", s);
+		}
+		return -1;
+	}
+	if (!(k >= BC_TEMP_MIN_K && k <= BC_TEMP_MAX_K)) {
+		snprintf(why, whylen, "temperature '%.40s' is %.6g K, outside 150-3000 K%s", s, k,
+			 *p == '\0' ? " (a bare number is kelvin: write degC or degF for those scales)" : "");
+		return -1;
+	}
+	*out = k;
+	return 0;
+}
+
 int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
 		      size_t whylen)
 {
@@ -302,6 +353,8 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 		snprintf(why, whylen, "trailing space");
 		return -1;
 	}
+	if (bc_dim_eq(want, BC_DIM_TEMPERATURE))
+		return absolute_temperature(s, x, p, out, why, whylen);
 	if (*p == '\0') {
 		/* a bare number is in SI base units of the key's dimension */
 		if (!(fabs(x) <= BC_QTY_MAX)) {

@@ -6,14 +6,15 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* Exponents of length, mass, time and plane angle. */
+/* Exponents of length, mass, time, plane angle and temperature. */
 struct bc_dim {
-	signed char L, M, T, A;
+	signed char L, M, T, A, K;
 };
 
 extern const struct bc_dim BC_DIM_NONE, BC_DIM_LENGTH, BC_DIM_MASS, BC_DIM_TIME, BC_DIM_FORCE,
 	BC_DIM_PRESSURE, BC_DIM_SPEED, BC_DIM_ACCEL, BC_DIM_GAIN, BC_DIM_VOLUME, BC_DIM_AREA,
-	BC_DIM_DENSITY, BC_DIM_DRAG, BC_DIM_ENERGY, BC_DIM_POWER, BC_DIM_ANGLE, BC_DIM_INV_SPEED2;
+	BC_DIM_DENSITY, BC_DIM_DRAG, BC_DIM_ENERGY, BC_DIM_POWER, BC_DIM_ANGLE, BC_DIM_INV_SPEED2,
+	BC_DIM_TEMPERATURE, BC_DIM_SPECIFIC_HEAT, BC_DIM_CONDUCTIVITY, BC_DIM_HTC, BC_DIM_CONDUCTANCE;
 
 bool bc_dim_eq(struct bc_dim a, struct bc_dim b);
 /* "a length", "a pressure", ... or the exponents when the dimension has no name. */
@@ -32,6 +33,13 @@ enum bc_qflags {
 /* Strict number: [+-]digits[.digits][e[+-]digits]; no space, hex, nan, inf,
  * no overflow or underflow. The length used is returned in *used. */
 int bc_number_scan(const char *s, double *out, size_t *used);
+
+/* A quantity of BC_DIM_TEMPERATURE is an absolute temperature (SPEC 4.16):
+ * its whole unit is K, degC (+273.15) or degF ((x - 32) 5/9 + 273.15), a
+ * bare number kelvin, and it must lie in 150-3000 K. Inside a compound unit
+ * K and degC are 1 K and degF 5/9 K. */
+#define BC_TEMP_MIN_K 150.0
+#define BC_TEMP_MAX_K 3000.0
 
 /* Parse s into SI in *out, checking its dimension against want. On error
  * returns -1 and writes a message (without position) into why. */

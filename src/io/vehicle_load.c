@@ -16,7 +16,8 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 					    "rolling_resistance", "friction", "driveline", "rotating_mass_factor", "response",
 					    "requirements", "wet_road_valve", "retarder", "review",
 					    "tolerances", "wheel_inertia", "tyres", "tyre", "ebd", "abs",
-					    "lockup_risk", "air_system", "axles", "groups", "units" };
+					    "lockup_risk", "air_system", "axles", "groups", "units",
+					    "ambient_temperature", "category", "max_speed" };
 	const struct bc_ynode *root = d->tree, *ver, *nm, *p;
 	struct bc_vehicle *v = &d->v;
 
@@ -66,7 +67,7 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 	    bc_ld_load_response(root, d, e) || bc_ld_load_requirements(root, d, e) || bc_ld_load_retarder(root, d, e) ||
 	    bc_ld_load_review(root, d, e) || bc_ld_load_sim(root, d, e) || bc_ld_load_lockup_risk(root, d, e) ||
 	    (d->axles_form && bc_ld_load_axle_extras(root, d, e)) ||
-	    bc_ld_load_air(root, d, e) || bc_ld_check_chambers(root, d, e))
+	    bc_ld_load_air(root, d, e) || bc_ld_check_chambers(root, d, e) || bc_ld_load_thermal(root, d, e))
 		return -1;
 	if (v->friction.has_load && bc_ld_check_peak_load(root, d, e))
 		return -1;

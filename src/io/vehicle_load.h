@@ -89,5 +89,9 @@ void bc_tolerance_model(const struct bc_vehicle_doc *d, uint64_t seed, struct bc
 extern const char bc_tolerance_paths[];
 /* Index of a load condition by name; -1 when absent. */
 long bc_vehicle_find_load(const struct bc_vehicle *v, const char *name);
+/* ECE categories (SPEC 4.16): the name of one (NULL for none), and the
+ * category a name gives (BC_CAT_NONE when it is none). */
+const char *bc_category_name(int cat);
+int bc_category_parse(const char *s);
 
 #endif

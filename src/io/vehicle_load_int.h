@@ -57,6 +57,7 @@ const struct bc_ynode *bc_ld_axle_map(const struct bc_ynode *root, const struct 
 int bc_ld_load_unit_loads(const struct bc_ynode *n, const char *ctx, const struct bc_vehicle_doc *d, struct bc_load *ld,
 			  struct bc_err *e);
 int bc_ld_load_axle_extras(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
+int bc_ld_load_thermal(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_one_tyre(const struct bc_ynode *n, const char *ctx, struct bc_tyre *t, struct bc_err *e);
 
 #endif
