@@ -4,12 +4,16 @@
 
 #include "cli.h"
 
-enum { O_STANDARD = 1, O_LIST, O_MU, O_SPEED, O_GRADE, O_WET, O_PEDAL };
+enum {
+	O_STANDARD = 1, O_LIST, O_MU, O_SPEED, O_GRADE, O_WET, O_PEDAL, O_CATEGORY, O_MAXSPEED, O_HOT_STOP, O_HOT_P,
+	O_HOT_PEDAL
+};
 
 static const struct bc_optdef check_opts[] = {
 	{ "standard", 1, O_STANDARD }, { "list", 0, O_LIST },   { "mu", 1, O_MU },
 	{ "speed", 1, O_SPEED },       { "grade", 1, O_GRADE }, { "wet-road", 0, O_WET },
-	{ "pedal-force", 1, O_PEDAL },
+	{ "pedal-force", 1, O_PEDAL }, { "category", 1, O_CATEGORY }, { "max-speed", 1, O_MAXSPEED },
+	{ "hot-stop", 1, O_HOT_STOP }, { "hot-pressure", 1, O_HOT_P }, { "hot-pedal-force", 1, O_HOT_PEDAL },
 };
 
 const struct bc_optset bc_check_optset = BC_OPTSET(check_opts);
@@ -18,6 +22,8 @@ struct check_args {
 	unsigned seen;
 	const char *standard;
 	double mu, speed, grade, pedal;
+	int category;
+	double max_speed, hot_stop, hot_value;
 };
 
 static int check_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
@@ -36,6 +42,35 @@ static int check_opt(struct bc_cli *c, void *state, int id, const char *opt, con
 		}
 		return 0;
 	case O_GRADE: return bc_cli_qty(c, opt, arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
+	case O_CATEGORY:
+		a->category = bc_category_parse(arg);
+		if (a->category == BC_CAT_NONE) {
+			bc_err_set(&c->e, "%s: expected M1, M2, M3, N1, N2 or N3, got '%s'", opt, arg);
+			return -1;
+		}
+		return 0;
+	case O_MAXSPEED:
+	case O_HOT_STOP:
+		if (bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, id == O_MAXSPEED ? &a->max_speed : &a->hot_stop))
+			return -1;
+		if (!((id == O_MAXSPEED ? a->max_speed : a->hot_stop) > 0)) {
+			bc_err_set(&c->e, "%s must be > 0", opt);
+			return -1;
+		}
+		return 0;
+	case O_HOT_P:
+	case O_HOT_PEDAL:
+		if (BC_SEEN(a, O_HOT_P) || BC_SEEN(a, O_HOT_PEDAL)) {
+			bc_err_set(&c->e, "%s: give one of --hot-pressure and --hot-pedal-force", opt);
+			return -1;
+		}
+		if (bc_cli_qty(c, opt, arg, id == O_HOT_P ? BC_DIM_PRESSURE : BC_DIM_FORCE, 0, &a->hot_value))
+			return -1;
+		if (!(a->hot_value > 0)) {
+			bc_err_set(&c->e, "%s must be > 0", opt);
+			return -1;
+		}
+		return 0;
 	case O_PEDAL:
 		if (bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal))
 			return -1;
@@ -117,6 +152,19 @@ static const char *not_applicable(struct bc_cli *c, const struct bc_standard *s,
 				 "tractors)", s->name);
 		return why;
 	}
+	/* SPEC 4.16: the file's (or --category's) category */
+	if (strcmp(s->name, "ece-r13h") == 0 && in->category != BC_CAT_NONE && in->category != BC_CAT_M1) {
+		snprintf(why, len, "ece-r13h judges M1 vehicles; this one is %s (category)", bc_category_name(in->category));
+		return why;
+	}
+	if (strcmp(s->name, "ece-r13-n1") == 0 && in->category != BC_CAT_NONE && in->category != BC_CAT_N1) {
+		snprintf(why, len, "ece-r13-n1 judges N1 vehicles; this one is %s (category)", bc_category_name(in->category));
+		return why;
+	}
+	if (s->tests[0].kind == BC_TEST_R13_TYPE1 && in->category == BC_CAT_M1) {
+		snprintf(why, len, "R13 does not cover M1; R13-H's own Type-I is not transcribed (a preset only)");
+		return why;
+	}
 	if (s->needs_roles) {
 		if (bc_vehicle_roles(v, &in->roles) != BC_OK) {
 			snprintf(why, len, "%s needs a GVWR and a lightly loaded condition: give the loads "
@@ -160,6 +208,17 @@ static void condition_text(const struct bc_std_test *t, const struct bc_check_in
 		snprintf(buf, len, "%.1f km/h, grade %.1f %%, mu %.2f; 9.66 ft/s^2 after %.2f s system + 1 s operator",
 			 in->speed_mps * 3.6, in->grade * 100, in->mu, bc_msha_response_s(ld->mass_kg));
 		break;
+	case BC_TEST_R13_TYPE1: {
+		double cap = 0, ivl = 0, p = in->hot_pressure_pa;
+		int n = 0;
+		bool ver;
+
+		bc_r13_type1_row(in->category, &cap, &ivl, &n, &ver);
+		snprintf(buf, len, "%d x %.0f-%.0f km/h /%.0f s, 3 m/s^2 held; hot stop %.0f km/h at %s", n,
+			 fmin(0.8 * in->max_speed_mps, cap) * 3.6, fmin(0.8 * in->max_speed_mps, cap) * 1.8, ivl,
+			 in->hot_stop_mps * 3.6, isfinite(p) ? "P given" : "that P");
+		break;
+	}
 	case BC_TEST_FMVSS121:
 		snprintf(buf, len, "%.0f mph, mu %.2f, supply pressure, no wheel lock; %s", in->speed_mps * 3600 / BC_MILE_M,
 			 in->mu, (int)t->a == 0 ? "tractor at GVWR with the S6.1.10 control trailer (unbraked, 4,500 lb "
@@ -205,6 +264,42 @@ static void put_axles(struct bc_cli *c, struct bc_onode *row, const struct bc_ch
 	bc_out_json_only(row);
 }
 
+/* The Type-I run and its hot stop (SPEC 4.16), JSON only. */
+static void put_type1(struct bc_cli *c, struct bc_onode *row, const struct bc_r13_type1_out *t, double hot_v)
+{
+	struct bc_doc *d = &c->doc;
+	struct bc_onode *o = bc_out_obj(d, row, "type1", "Type-I"), *h, *arr;
+	int j;
+
+	bc_out_json_only(row);
+	bc_out_num(d, o, "initial_speed", "v1", BC_Q_SPEED, 1, t->v1);
+	bc_out_num(d, o, "final_speed", "v2", BC_Q_SPEED, 1, t->v2);
+	bc_out_num(d, o, "interval", "interval", BC_Q_TIME, 0, t->interval_s);
+	bc_out_num(d, o, "applications", "applications", BC_Q_COUNT, 0, t->n);
+	bc_out_num(d, o, "pressure", "held pressure", BC_Q_PRESSURE, 1, t->pressure);
+	bc_out_num(d, o, "last_duration", "last application", BC_Q_TIME, 3, t->last.duration);
+	h = bc_out_obj(d, row, "hot_stop", "hot stop");
+	bc_out_json_only(row);
+	bc_out_num(d, h, "initial_speed", "from", BC_Q_SPEED, 1, hot_v);
+	bc_out_num(d, h, "pressure", "pressure", BC_Q_PRESSURE, 1, t->hot.pressure);
+	bc_out_num(d, h, "distance", "distance", BC_Q_LENGTH, 2, t->hot.distance);
+	bc_out_num(d, h, "mfdd", "MFDD", BC_Q_ACCEL, 3, t->hot.mfdd);
+	bc_out_num(d, h, "distance_cold", "cold distance", BC_Q_LENGTH, 2, t->cold.distance);
+	bc_out_num(d, h, "mfdd_cold", "cold MFDD", BC_Q_ACCEL, 3, t->cold.mfdd);
+	bc_out_num(d, h, "mfdd_ratio", "ratio", BC_Q_NONE, 4, t->hot.mfdd / t->cold.mfdd);
+	arr = bc_out_arr(d, h, "axles", "axles");
+	for (j = 0; j < c->vdoc.v.naxles; j++) {
+		struct bc_onode *r;
+
+		if (!c->vdoc.v.thermal[j].present)
+			continue;
+		r = bc_out_row(d, arr);
+		bc_out_str(d, r, "name", "axle", c->vdoc.v.axle[j].name);
+		bc_out_num(d, r, "temperature_start", "T start", BC_Q_TEMP, 1, t->hot.temp_start_k[j]);
+		bc_out_num(d, r, "temperature_end", "T end", BC_Q_TEMP, 1, t->hot.temp_end_k[j]);
+	}
+}
+
 /* The partial-failure tests need the pedal path: without hydraulics each is a
  * row that says so (the standard's triangles still judge). */
 static bool partial_ok(struct bc_cli *c, const struct bc_std_test *t, const struct bc_check_in *in,
@@ -242,8 +337,10 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 	struct bc_onode *arr, *row;
 	char why[256];
 	const char *na;
-	bool all = true;
-	size_t i, k;
+	bool all = true, type1 = s->tests[0].kind == BC_TEST_R13_TYPE1;
+	size_t i, k, laden = 0;
+	struct bc_th_opts th;
+	enum bc_limited_by by;
 
 	memset(&in, 0, sizeof in);
 	/* options, else the file's review: conditions, else the standard's */
@@ -252,6 +349,7 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 	in.mu = BC_SEEN(a, O_MU) ? a->mu : s->default_mu;
 	in.grade = BC_SEEN(a, O_GRADE) ? a->grade : c->vdoc.review_has_grade ? c->vdoc.review_grade : 0;
 	in.pedal_max_n = BC_SEEN(a, O_PEDAL) ? a->pedal : 500;
+	in.category = BC_SEEN(a, O_CATEGORY) ? a->category : v->category;
 	bc_out_str(d, obj, "standard", "Standard", s->name);
 	bc_out_str(d, obj, "title", "Checks", s->title);
 	bc_out_str(d, obj, "source", "Source", s->source);
@@ -271,6 +369,68 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 			   "in the file", s->name);
 		return -1;
 	}
+	if (type1) {
+		/* SPEC 4.16: the thermal keys, the category's row, the hot stop */
+		bc_out_str(d, obj, "category", "Category", bc_category_name(in.category));
+		if (!bc_vehicle_has_thermal(v)) {
+			bc_err_set(&c->e, "check --standard ece-r13-type1 needs the brakes' thermal keys: "
+				   "thermal.rotor.mass and thermal.rotor.specific_heat on every braked axle");
+			return -1;
+		}
+		if (in.category == BC_CAT_NONE) {
+			bc_err_set(&c->e, "check --standard ece-r13-type1 needs the vehicle's category: --category M2..N3 "
+				   "or 'category:' in the file");
+			return -1;
+		}
+		in.max_speed_mps = BC_SEEN(a, O_MAXSPEED) ? a->max_speed : v->max_speed_mps;
+		if (!(in.max_speed_mps > 0)) {
+			bc_err_set(&c->e, "check --standard ece-r13-type1 needs the maximum speed: --max-speed or "
+				   "'max_speed:' in the file");
+			return -1;
+		}
+		if (!BC_SEEN(a, O_HOT_STOP)) {
+			bc_err_set(&c->e, "check --standard ece-r13-type1 needs --hot-stop V: the Type-0 speed of each "
+				   "category (R13 Annex 4 2.1.1) is not yet transcribed");
+			return -1;
+		}
+		in.hot_stop_mps = a->hot_stop;
+		in.hot_pressure_pa = BC_NAN;
+		if (BC_SEEN(a, O_HOT_P)) {
+			in.hot_pressure_pa = a->hot_value;
+		} else if (BC_SEEN(a, O_HOT_PEDAL)) {
+			if (!v->hyd.present)
+				return bc_cli_needs(c, "check --hot-pedal-force", "hydraulics"), -1;
+			if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
+				return bc_cli_needs(c, "check --hot-pedal-force", "hydraulics.booster.ratio"), -1;
+			if (bc_line_pressure(&v->hyd, a->hot_value, &in.hot_pressure_pa) != BC_OK) {
+				bc_err_set(&c->e, "--hot-pedal-force: no line pressure");
+				return -1;
+			}
+		}
+		memset(&th, 0, sizeof th);
+		th.ambient_k = v->ambient_k;
+		for (k = 0; k < (size_t)v->naxles; k++) {
+			th.initial_k[k] = v->ambient_k;
+			th.resp[k] = v->axle[k].response;
+		}
+		th.fade = th.aero = th.rolling = true;
+		if (bc_cli_pressure_limit(c, "check --standard ece-r13-type1", 0, &th.p_max_pa, &by))
+			return -1;
+		if (isfinite(in.hot_pressure_pa) &&
+		    bc_cli_check_over_limit(c, BC_SEEN(a, O_HOT_P) ? "--hot-pressure" : "--hot-pedal-force",
+					    in.hot_pressure_pa, th.p_max_pa, by, false))
+			return -1;
+		in.thermal = &th;
+		/* the laden load: the gvwr role's, else the heaviest, unless --load */
+		laden = c->load_idx;
+		if (!c->load_name) {
+			laden = 0;
+			for (k = 0; k < v->nloads; k++)
+				if (v->loads[k].role == BC_ROLE_GVWR || (v->loads[laden].role != BC_ROLE_GVWR &&
+									 v->loads[k].mass_kg > v->loads[laden].mass_kg))
+					laden = k;
+		}
+	}
 	arr = bc_out_arr(d, obj, "tests", "Tests");
 	for (i = 0; i < s->ntests; i++) {
 		const struct bc_std_test *t = &s->tests[i];
@@ -284,6 +444,8 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 
 			if (t->role == BC_ROLE_GVWR && k != in.roles.gvwr)
 				continue;
+			if (type1 && k != laden)
+				continue;
 			if (t->role == BC_ROLE_LIGHT && k != in.roles.light)
 				continue;
 			if (t->kind == BC_TEST_PARTIAL && !partial_ok(c, t, &in, ld, arr))
@@ -296,7 +458,8 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 			}
 			row = test_row(c, arr, t, &in, ld,
 				       adhesion ? "adhesion slack" : t->kind == BC_TEST_TRIANGLE ? "z"
-				       : t->kind == BC_TEST_PARTIAL ? "mean decel [m/s^2]" : "distance [m]");
+				       : t->kind == BC_TEST_PARTIAL ? "mean decel [m/s^2]"
+				       : type1 ? "hot MFDD [m/s^2]" : "distance [m]");
 			bc_out_num(d, row, "limit", "limit", BC_Q_NONE, 3, res.limit);
 			bc_out_num(d, row, "value", "predicted", BC_Q_NONE, 3, res.value);
 			bc_out_num(d, row, "margin", "margin", BC_Q_NONE, 4, res.margin);
@@ -305,6 +468,8 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 				bc_out_num(d, row, "first_failing_z", "first failing z", BC_Q_NONE, 4, res.first_failing_z);
 			if (res.has_axles)
 				put_axles(c, row, &res);
+			if (type1)
+				put_type1(c, row, &res.type1, in.hot_stop_mps);
 			all = all && res.pass;
 		}
 	}

@@ -697,6 +697,8 @@ int cmd_diagram(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--category goes with --kind adhesion");
 		return BC_EXIT_USAGE;
 	}
+	if (!BC_SEEN(&a, O_CATEGORY) && c->vdoc.v.category == BC_CAT_N1)
+		a.n1 = true; /* SPEC 4.16: the file's category where it is M1 or N1 (another keeps M1) */
 	if (BC_SEEN(&a, O_REQS) && a.kind != K_FORCE) {
 		bc_err_set(&c->e, "--requirements goes with --kind force");
 		return BC_EXIT_USAGE;

@@ -274,7 +274,32 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 			   ax->spring.present ? ax->spring.response.clearance_s : BC_NAN);
 		bc_out_num(d, row, "emergency_rise_time", "spr. rise", BC_Q_TIME, 3,
 			   ax->spring.present ? ax->spring.response.rise_s : BC_NAN);
+		if (v->thermal[i].present) {
+			/* SPEC 4.16: the brake's thermal model (absent without the keys) */
+			static const char *const src[] = { "default", "given", "pad" };
+			const struct bc_thermal *th = &v->thermal[i];
+			struct bc_onode *to = bc_out_obj(d, row, "thermal", "thermal");
+
+			bc_out_json_only(row);
+			bc_out_num(d, to, "heat_partition", "gamma", BC_Q_NONE, 4, th->heat_partition);
+			bc_out_str(d, to, "heat_partition_source", "gamma from", src[th->gamma_source]);
+			bc_out_num(d, to, "faces", "faces", BC_Q_COUNT, 0, th->faces);
+			bc_out_num(d, to, "mass", "rotor m", BC_Q_MASS, 2, th->mass_kg > 0 ? th->mass_kg : BC_NAN);
+			bc_out_num(d, to, "specific_heat", "c", BC_Q_NONE, 1,
+				   th->specific_heat > 0 ? th->specific_heat : BC_NAN);
+			bc_out_num(d, to, "fade_rows", "fade rows", BC_Q_COUNT, 0, th->nfade);
+			bc_out_num(d, row, "heat_partition", "gamma", BC_Q_NONE, 4, th->heat_partition);
+			bc_out_table_only(row);
+			bc_out_num(d, row, "rotor_mass", "rotor m", BC_Q_MASS, 2, th->mass_kg > 0 ? th->mass_kg : BC_NAN);
+			bc_out_table_only(row);
+		}
 	}
+	if (bc_ytree_get(c->vdoc.tree, "ambient_temperature"))
+		bc_out_num(d, r, "ambient_temperature", "Ambient temperature", BC_Q_TEMP, 1, v->ambient_k);
+	if (v->category != BC_CAT_NONE)
+		bc_out_str(d, r, "category", "Vehicle category (ECE)", bc_category_name(v->category));
+	if (v->max_speed_mps > 0)
+		bc_out_num(d, r, "max_speed", "Maximum speed", BC_Q_SPEED, 1, v->max_speed_mps);
 	{
 		char list[BC_MAX_REVIEW * 40] = "";
 		size_t k, used = 0;

@@ -196,6 +196,8 @@ struct row_ctx {
 	char key[NQ][BC_MAX_AXLES][64];
 	const char *label[NQ][BC_MAX_AXLES]; /* kept in the document */
 	char sk[BC_MAX_AXLES][3][64];        /* the summary's keys, on more than two axles */
+	bool thermal;                        /* SPEC 4.16: temperature_<axle> columns */
+	const char *tkey[BC_MAX_AXLES];
 };
 
 /* The per-axle columns' keys and labels. */
@@ -207,6 +209,11 @@ static void row_keys(struct row_ctx *rc, struct bc_doc *d, const struct bc_vehic
 	int i, j;
 
 	rc->naxles = v->naxles;
+	rc->thermal = bc_vehicle_has_thermal(v);
+	for (j = 0; j < v->naxles; j++) {
+		snprintf(buf, sizeof buf, "temperature_%s", v->axle[j].name);
+		rc->tkey[j] = v->thermal[j].present ? bc_doc_keep(d, buf) : NULL;
+	}
 	for (j = 0; j < v->naxles; j++) {
 		const char *sfx = v->naxles == 2 ? (j == 0 ? "front" : "rear") : v->axle[j].name;
 		const char *lsfx = v->naxles == 2 ? (j == 0 ? "f" : "r") : v->axle[j].name;
@@ -245,6 +252,9 @@ static void on_row(void *ctx, const struct bc_sim_row *r)
 				bc_out_num(d, row, rc->key[i][j], rc->label[i][j], qty[i], prec[i], val[i][j]);
 	}
 	bc_out_num(d, row, "ebd_flag", "EBD", BC_Q_COUNT, 0, r->ebd_flag);
+	for (int j = 0; rc->thermal && j < rc->naxles; j++)
+		if (rc->tkey[j])
+			bc_out_num(d, row, rc->tkey[j], rc->tkey[j], BC_Q_TEMP, 1, r->temp_k[j]);
 }
 
 /* The default tyre is the report's passenger-car tyre: refuse it above 15 kN
@@ -462,8 +472,18 @@ int cmd_simulate(struct bc_cli *c, int argc, char **argv)
 
 		bc_cli_axle_table(c, s, keys, q, 2, vals);
 		i = 0;
-		for (ax = c->fmt == BC_FMT_JSON ? s->last->child : NULL; ax; ax = ax->next)
-			bc_out_bool(d, ax, "locked", "locked", o.locked[i++]);
+		for (ax = c->fmt == BC_FMT_JSON ? s->last->child : NULL; ax; ax = ax->next, i++) {
+			bc_out_bool(d, ax, "locked", "locked", o.locked[i]);
+			if (o.thermal && c->vdoc.v.thermal[i].present) /* SPEC 4.16 */
+				bc_out_num(d, ax, "temperature_end", "T end", BC_Q_TEMP, 1, o.temperature_end[i]);
+		}
+		for (i = 0; o.thermal && c->fmt != BC_FMT_JSON && i < c->vdoc.v.naxles; i++)
+			if (c->vdoc.v.thermal[i].present) {
+				char lb[96];
+
+				snprintf(lb, sizeof lb, "Brake temperature at the end, %s", c->vdoc.v.axle[i].name);
+				bc_out_num(d, s, bc_doc_keep(d, lb), bc_doc_keep(d, lb), BC_Q_TEMP, 1, o.temperature_end[i]);
+			}
 	}
 	if (c->vdoc.v.wet_road_engaged)
 		bc_out_num(d, s, "wet_road_valve", "Wet-road valve (front pressure factor)", BC_Q_NONE, 3,

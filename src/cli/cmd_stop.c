@@ -1,4 +1,5 @@
 /* brakecalc stop: stopping distance, time, energy and power (SPEC 4.7). */
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -48,6 +49,8 @@ struct applied {
 	enum bc_limited_by by[BC_MAX_AXLES];
 	double force[BC_MAX_AXLES];    /* ground brake force */
 	bool locked[BC_MAX_AXLES];     /* at its lock limit */
+	bool has_temp;                 /* SPEC 4.16: one brake's bulk temperature at the start and end */
+	double temp0[BC_MAX_AXLES], temp1[BC_MAX_AXLES];
 };
 
 static const char *const mode_names[] = {
@@ -412,6 +415,49 @@ static int state_force(struct bc_cli *c, const struct stop_args *a, struct bc_st
 	return 0;
 }
 
+/* SPEC 4.16: one brake's bulk temperature at the start (ambient) and the end
+ * of the stop, the thermal model on stop's own forces (its full force split
+ * by its shares, each axle's response), no fade or slip; only where every
+ * braked axle has the keys and the force is not the surface's at each
+ * speed. */
+static void stop_temperatures(struct bc_cli *c, const struct stop_args *a, const struct bc_stop_in *in, struct applied *ap)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+	struct bc_th_opts o;
+	struct bc_th_run *run;
+	struct bc_th_app_out out;
+	int j;
+
+	ap->has_temp = false;
+	if (!bc_vehicle_has_thermal(v) || a->surface_at_speed || !(in->brake_force_n > 0) || !(a->speed > a->final_speed))
+		return;
+	memset(&o, 0, sizeof o);
+	o.ld = c->load;
+	o.ambient_k = v->ambient_k;
+	for (j = 0; j < v->naxles; j++) {
+		o.initial_k[j] = v->ambient_k;
+		o.resp[j] = in->resp[j];
+		o.share[j] = in->share[j];
+	}
+	o.fixed_shares = true;
+	o.aero = in->aero;
+	o.rolling = in->rolling;
+	o.grade = in->grade;
+	o.gear = in->gear;
+	run = malloc(sizeof *run);
+	if (!run)
+		return;
+	if (bc_th_init(run, v, &o) == BC_OK &&
+	    bc_th_apply(run, a->speed, a->final_speed, BC_TH_FORCE, in->brake_force_n, &out) == BC_OK) {
+		for (j = 0; j < v->naxles; j++) {
+			ap->temp0[j] = out.temp_start_k[j];
+			ap->temp1[j] = out.temp_end_k[j];
+		}
+		ap->has_temp = true;
+	}
+	free(run);
+}
+
 /* application_pressure, pressure_limit and the axles array (SPEC 4.13): in
  * JSON always; in tables and CSV only when the vehicle has a pressure limit,
  * so that the outputs of files without one keep their bytes. */
@@ -428,7 +474,17 @@ static void put_applied(struct bc_cli *c, const struct stop_args *a, const struc
 		bc_out_num(d, r, "pressure_limit", "Pressure the system can make", BC_Q_PRESSURE, 1, a->p_max);
 		bc_out_str(d, r, "pressure_limit_source", "Pressure limited by", bc_cli_limit_source(a->p_max_by));
 	}
-	bc_cli_axle_rows(c, r, "Axles", ap->pressure, ap->by, ap->force, ap->locked);
+	{
+		struct bc_onode *arr = bc_cli_axle_rows(c, r, "Axles", ap->pressure, ap->by, ap->force, ap->locked), *row;
+		int i;
+
+		for (row = arr->child, i = 0; ap->has_temp && row; row = row->next, i++) {
+			if (!c->vdoc.v.thermal[i].present)
+				continue;
+			bc_out_num(d, row, "temperature_start", "T start", BC_Q_TEMP, 1, ap->temp0[i]);
+			bc_out_num(d, row, "temperature_end", "T end", BC_Q_TEMP, 1, ap->temp1[i]);
+		}
+	}
 	if (!limited || c->fmt == BC_FMT_CSV)
 		bc_out_json_only(r);
 }
@@ -653,6 +709,7 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 			   o.driveline_force_n);
 		bc_out_num(d, r, "driveline_energy", "Energy taken by the driveline", BC_Q_ENERGY, 1, o.driveline_energy_j);
 	}
+	stop_temperatures(c, &a, &in, &ap);
 	put_applied(c, &a, &ap);
 	if (a.gear > 0) {
 		/* each axle's driveline force beside its brake force (JSON) */

@@ -157,33 +157,21 @@ static int thermal_opt(struct bc_cli *c, void *state, int id, const char *opt, c
 	}
 }
 
-/* ---- presets (SPEC 4.16) ---- */
+/* ---- presets (SPEC 4.16): Type-I's rows are the core's (bc_r13_type1_row);
+ * the Type-II descents [U] ---- */
 struct preset {
 	const char *name;
 	bool descent;
-	/* Type-I: each category's speed cap, interval and count */
-	struct {
-		double cap_kmh, interval_s;
-		int n;
-		bool verified;
-	} row[BC_CAT_N3 + 1];
-	double speed_kmh, grade, distance_m; /* Type-II */
+	double speed_kmh, grade, distance_m;
 	bool retarder_alone, verified;
 };
 
 static const struct preset presets[] = {
-	{ .name = "ece-r13-type1",
-	  .row = { [BC_CAT_M1] = { 120, 45, 15, false }, /* R13-H's own Type-I [U], a preset only */
-		   [BC_CAT_M2] = { 100, 55, 15, true },  /* R13 Annex 4 1.5.1.1 [V] */
-		   [BC_CAT_M3] = { 60, 60, 20, true },
-		   [BC_CAT_N1] = { 120, 55, 15, true },
-		   [BC_CAT_N2] = { 60, 60, 20, true },
-		   [BC_CAT_N3] = { 60, 60, 20, true } } },
+	{ .name = "ece-r13-type1" },
 	{ .name = "ece-r13-type2", .descent = true, .speed_kmh = 30, .grade = -0.06, .distance_m = 6000 },
 	{ .name = "ece-r13-type2a", .descent = true, .speed_kmh = 30, .grade = -0.07, .distance_m = 6000,
 	  .retarder_alone = true },
 };
-#define TYPE1_DECEL 3.0 /* m/s^2, the first application (R13 Annex 4 1.5.1) */
 
 /* ---- the run's output ---- */
 /* Rows are kept as the run makes them and written after the summaries. */
@@ -340,6 +328,8 @@ struct plan {
 	double cooling;               /* < 0: each application's v1 (the next one's) */
 	const struct preset *preset;
 	int category;
+	double interval;              /* a Type-I preset's */
+	bool verified;
 	double descent_speed, descent_time, descent_grade;
 	bool retarder;
 };
@@ -424,23 +414,23 @@ static int plan_preset(struct bc_cli *c, struct thermal_args *a, struct plan *pl
 		return -1;
 	}
 	{
-		double vmax = seen(a, O_MAXSPEED) ? a->max_speed : v->max_speed_mps, v1;
+		double vmax = seen(a, O_MAXSPEED) ? a->max_speed : v->max_speed_mps, v1, cap;
 
 		if (!(vmax > 0)) {
 			bc_err_set(&c->e, "--preset %s needs the maximum speed: --max-speed or 'max_speed:' in the file",
 				   p->name);
 			return -1;
 		}
-		v1 = fmin(0.8 * vmax, p->row[pl->category].cap_kmh / 3.6);
+		bc_r13_type1_row(pl->category, &cap, &pl->interval, &pl->napps, &pl->verified);
+		v1 = fmin(0.8 * vmax, cap);
 		pl->mode = 1;
-		pl->napps = p->row[pl->category].n;
 		pl->ctrl = BC_TH_DECEL;
 		pl->hold = true;
 		for (k = 0; k < pl->napps; k++) {
-			apps[k].t = k * p->row[pl->category].interval_s;
+			apps[k].t = k * pl->interval;
 			apps[k].v1 = v1;
 			apps[k].v2 = v1 / 2;
-			apps[k].value = TYPE1_DECEL;
+			apps[k].value = BC_R13_TYPE1_DECEL;
 		}
 	}
 	return 0;
@@ -728,13 +718,13 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		bc_out_str(d, po, "name", "Name", p->name);
 		bc_out_str(d, po, "category", "Category", p->descent ? NULL : bc_category_name(pl.category));
 		bc_out_bool(d, po, "verified", "Parameters verified in the official text",
-			    p->descent ? p->verified : p->row[pl.category].verified);
+			    p->descent ? p->verified : pl.verified);
 		bc_out_num(d, po, "initial_speed", "Initial speed", BC_Q_SPEED, 2, p->descent ? pl.descent_speed : apps[0].v1);
 		bc_out_num(d, po, "final_speed", "Final speed", BC_Q_SPEED, 2, p->descent ? pl.descent_speed : apps[0].v2);
-		bc_out_num(d, po, "interval", "Interval", BC_Q_TIME, 1, p->descent ? BC_NAN : p->row[pl.category].interval_s);
+		bc_out_num(d, po, "interval", "Interval", BC_Q_TIME, 1, p->descent ? BC_NAN : pl.interval);
 		bc_out_num(d, po, "applications", "Applications", BC_Q_COUNT, 0, p->descent ? 0 : pl.napps);
 		bc_out_num(d, po, "deceleration", "First application's deceleration", BC_Q_ACCEL, 2,
-			   p->descent ? BC_NAN : TYPE1_DECEL);
+			   p->descent ? BC_NAN : BC_R13_TYPE1_DECEL);
 		if (p->descent) {
 			bc_out_num(d, po, "grade", "Grade", BC_Q_PERCENT, 1, p->grade);
 			bc_out_num(d, po, "distance", "Distance", BC_Q_LENGTH, 0, p->distance_m);

@@ -65,6 +65,7 @@ struct bc_sim_row {
 	double t, speed, distance, deceleration;
 	double wheel_speed[BC_MAX_AXLES], slip[BC_MAX_AXLES], force[BC_MAX_AXLES], load[BC_MAX_AXLES];
 	double torque[BC_MAX_AXLES], pressure[BC_MAX_AXLES];
+	double temp_k[BC_MAX_AXLES];   /* one brake's bulk temperature (SPEC 4.16; NaN without the keys) */
 	int ebd_flag;
 };
 typedef void (*bc_sim_row_fn)(void *ctx, const struct bc_sim_row *row);
@@ -83,6 +84,8 @@ struct bc_sim_out {
 	double valve_switch_pressure;  /* ... and the application pressure then, its knee */
 	double energy_kinetic_lost, energy_brake, energy_slip, energy_aero, energy_rolling, energy_grade;
 	double energy_driveline;
+	bool thermal;                  /* every braked axle has the thermal keys (SPEC 4.16) ... */
+	double temperature_end[BC_MAX_AXLES]; /* ... and each axle's brake temperature at the end */
 };
 /* Run until v <= v_final or t_end; on_row gets a row every `every` seconds
  * and the last state. BC_EINVAL on bad input, BC_ENOSTOP when the integrator

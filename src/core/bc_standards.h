@@ -5,6 +5,7 @@
 #include "bc_vehicle.h"
 #include "bc_limits.h"
 #include "bc_proportion.h"
+#include "bc_thermal.h"
 
 enum bc_test_kind {
 	BC_TEST_R13_M1_ORDER, /* front adhesion curve above the rear, 0.15..0.8 */
@@ -14,8 +15,9 @@ enum bc_test_kind {
 	BC_TEST_TRIANGLE,     /* a performance triangle (a = index of the requirement) */
 	BC_TEST_MSHA,         /* Table M-1 distance at speed and grade */
 	BC_TEST_PARTIAL,      /* one circuit failed (a = the failed axle): mean deceleration at a pedal limit */
-	BC_TEST_FMVSS121      /* truck tractor stop at supply pressure, wheels unlocked: a = 0 loaded with the
+	BC_TEST_FMVSS121,     /* truck tractor stop at supply pressure, wheels unlocked: a = 0 loaded with the
 			       * control trailer, 1 lightly loaded (the tractor alone) */
+	BC_TEST_R13_TYPE1     /* ECE R13 Type-I fade: the hot stop's MFDD >= a x its cold twin's (SPEC 4.16) */
 };
 struct bc_std_test {
 	const char *name, *clause;
@@ -39,6 +41,12 @@ const struct bc_standard *bc_standards(size_t *n);
 struct bc_check_in {
 	double speed_mps, mu, grade, pedal_max_n;
 	struct bc_roles roles;   /* when the standard needs them */
+	/* Type-I (SPEC 4.16): the category, the maximum speed, the hot stop's
+	 * speed and pressure (NaN: the Type-I pressure), the pressure limit and
+	 * the thermal run's options (ambient, initial temperatures, responses) */
+	int category;
+	double max_speed_mps, hot_stop_mps, hot_pressure_pa;
+	const struct bc_th_opts *thermal;
 };
 struct bc_check_result {
 	double limit, value, margin;  /* margin >= 0 passes */
@@ -52,6 +60,7 @@ struct bc_check_result {
 	double p_max;                 /* inf: no limit */
 	double axle_pressure_pa[BC_MAX_AXLES];
 	enum bc_limited_by by[BC_MAX_AXLES];
+	struct bc_r13_type1_out type1;  /* BC_TEST_R13_TYPE1's run */
 };
 /* FMVSS 105 partial failure: S5.1.2.1 (60 mph), pedal force at most 150 lb
  * (S6.13), and Gillespie's 8.5 ft/s^2 mean deceleration. */

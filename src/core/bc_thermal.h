@@ -51,6 +51,11 @@ struct bc_th_opts {
 	double p_max_pa;             /* SPEC 4.13's limit (inf: none) */
 	struct bc_response resp[BC_MAX_AXLES];
 	double every_s;              /* rows at k every_s from t = 0 (0: none) */
+	/* `stop`'s forces (SPEC 4.16): with fixed_shares a force control puts
+	 * share[j] of it on axle j (its response ramp on top), not the curve's
+	 * split at a pressure */
+	bool fixed_shares;
+	double share[BC_MAX_AXLES];
 	double rtol;                 /* 0: 1e-10 */
 };
 
@@ -159,5 +164,24 @@ struct bc_th_surface {
 };
 enum bc_status bc_th_surface(const struct bc_vehicle *v, int axle, const struct bc_th_rec *rec, double temp_start_k,
 			     double slip, double duration, double force_full_n, double v1, struct bc_th_surface *out);
+
+/* ---- ECE R13 Type-I (SPEC 4.16) ---- */
+/* The preset row of a category: the speed cap v1 <= cap (v1 = min(0.8
+ * vmax, cap)), the interval, the count, and whether the row is verified in
+ * the official text (R13 Annex 4 1.5.1.1 [V]; M1 is R13-H's own Type-I,
+ * [U]: a preset only). BC_EINVAL for no category. */
+#define BC_R13_TYPE1_DECEL 3.0 /* m/s^2, the first application, its pressure held */
+enum bc_status bc_r13_type1_row(int category, double *cap_mps, double *interval_s, int *n, bool *verified);
+/* The Type-I run from the options' state (laden load, temperatures) and its
+ * hot stop from hot_v at hot_pa (NaN: the Type-I pressure), with the same
+ * stop from the initial temperatures (its cold twin, the Type-0 figure the
+ * model predicts at that control). */
+struct bc_r13_type1_out {
+	double v1, v2, interval_s, pressure;
+	int n;
+	struct bc_th_app_out last, hot, cold;
+};
+enum bc_status bc_r13_type1(const struct bc_vehicle *v, const struct bc_th_opts *o, int category, double vmax_mps,
+			    double hot_v, double hot_pa, struct bc_r13_type1_out *out);
 
 #endif

@@ -28,8 +28,11 @@
 #define S_EROLL(s) (S_EB(s) + 3)
 #define S_EGRADE(s) (S_EB(s) + 4)
 #define S_EDRIVE(s) (S_EB(s) + 5)
-#define S_NUM(s) (S_EB(s) + 6)
-#define S_MAX (8 + 2 * BC_MAX_AXLES)
+/* SPEC 4.16: one brake's bulk temperature per axle, outside the error norm
+ * (as the energies), only where every braked axle has the thermal keys */
+#define S_T(s, i) (S_EB(s) + 6 + (i))
+#define S_NUM(s) (S_EB(s) + 6 + ((s)->thermal ? (s)->n : 0))
+#define S_MAX (8 + 3 * BC_MAX_AXLES)
 
 #define SIM_RTOL 1e-6
 #define SIM_MAX_SUBSTEPS 2000000L
@@ -121,6 +124,7 @@ struct sim {
 	struct bc_valve valve;       /* the valve in force: an inertia valve's knee once it has switched */
 	double z_lag;                /* the inertia valve's sensed deceleration (first-order lag) */
 	bool valve_closed;
+	bool thermal;                /* brake temperatures are integrated (SPEC 4.16) */
 };
 
 /* Application pressure the input demands at t, before the supply cap. */
@@ -289,6 +293,21 @@ static void deriv(const void *ctx, double t, const double *x, double *d)
 	}
 	d[S_EAERO(s)] = f.aero * v;
 	d[S_EGRADE(s)] = f.gradef * v;
+	for (i = 0; s->thermal && i < s->n; i++) {
+		/* one brake heated by gamma T_b omega / n, cooled as SPEC 4.16 */
+		const struct bc_thermal *th = &s->v->thermal[i];
+		double temp = x[S_T(s, i)], ta = s->v->ambient_k, q = 0, rad = 0;
+
+		if (!th->present) {
+			d[S_T(s, i)] = 0;
+			continue;
+		}
+		if (s->v->axle[i].count > 0)
+			q = th->heat_partition * f.tb[i] * x[S_W(s, i)] / s->v->axle[i].count;
+		if (th->emissivity > 0)
+			rad = th->emissivity * BC_SIGMA_SB * th->rad_area_m2 * (temp * temp * temp * temp - ta * ta * ta * ta);
+		d[S_T(s, i)] = (q - bc_thermal_ha(th, v) * (temp - ta) - rad) / (th->mass_kg * th->specific_heat);
+	}
 }
 
 /* ---- controllers (every dt) ---- */
@@ -474,6 +493,7 @@ static void fill_row(const struct sim *s, double t, const double *x, struct bc_s
 		row->load[i] = f.fz[i];
 		row->torque[i] = f.tb[i];
 		row->pressure[i] = f.p[i];
+		row->temp_k[i] = s->thermal ? x[S_T(s, i)] : BC_NAN;
 	}
 	row->ebd_flag = ebd_flag;
 }
@@ -532,8 +552,12 @@ enum bc_status bc_simulate(const struct bc_sim_in *in, bc_sim_row_fn on_row, voi
 		if (!(s.r[i] > 0))
 			return BC_EINVAL;
 	}
+	s.thermal = bc_vehicle_has_thermal(in->v);
+	out->thermal = s.thermal;
 	memset(x, 0, sizeof x);
 	x[S_V] = in->v0;
+	for (i = 0; s.thermal && i < s.n; i++)
+		x[S_T(&s, i)] = in->v->ambient_k;
 	for (i = 0; i < S_NUM(&s); i++)
 		atol[i] = i >= S_EB(&s) ? BC_INF : 1e-6;
 	atol[S_V] = atol[S_S] = 1e-4;
@@ -662,6 +686,8 @@ enum bc_status bc_simulate(const struct bc_sim_in *in, bc_sim_row_fn on_row, voi
 		ke1 += 0.5 * in->inertia[i] * x[S_W(&s, i)] * x[S_W(&s, i)];
 	out->energy_kinetic_lost = ke0 - ke1;
 	out->energy_brake = x[S_EB(&s)];
+	for (i = 0; i < s.n; i++)
+		out->temperature_end[i] = s.thermal ? x[S_T(&s, i)] : BC_NAN;
 	out->energy_slip = x[S_ESLIP(&s)];
 	out->energy_aero = x[S_EAERO(&s)];
 	out->energy_rolling = x[S_EROLL(&s)];

@@ -45,6 +45,11 @@ static const struct bc_std_test fmvss121_tests[] = {
 	{ "stopping-distance-loaded", "S5.3.1, Table II", BC_TEST_FMVSS121, BC_ROLE_GVWR, 0, 0, false },
 	{ "stopping-distance-lightly-loaded", "S5.3.1, Table II", BC_TEST_FMVSS121, BC_ROLE_LIGHT, 1, 0, false },
 };
+/* ECE R13 Annex 4 1.5.3.1.1 [V]: the hot performance at least 60 % of the
+ * Type-0 figure (taken as the model's own cold twin of the hot stop) */
+static const struct bc_std_test r13_type1_tests[] = {
+	{ "hot-vs-type0", "Annex 4 1.5.3.1.1", BC_TEST_R13_TYPE1, BC_ROLE_NONE, 0.60, 0, false },
+};
 static const struct bc_std_test msha_tests[] = {
 	{ "service-brake-stopping-distance", "57.14101(a)(1), Table M-1", BC_TEST_MSHA, BC_ROLE_NONE, 0, 0, false },
 };
@@ -68,6 +73,9 @@ const struct bc_standard *bc_standards(size_t *n)
 		{ "fmvss121", "FMVSS 121 truck tractors: service brake stopping distance, wheels unlocked",
 		  "49 CFR 571.121 S5.3.1, Table II, S6.1.10 (control trailer)", TESTS(fmvss121_tests), BC_INF, true,
 		  false, false, BC_FMVSS121_SPEED_MPS, 0.9, true },
+		{ "ece-r13-type1", "ECE R13 Type-I fade: the hot stop after the heating applications (SPEC 4.16)",
+		  "UN ECE Regulation 13, Annex 4 1.5.1, 1.5.3.1.1", TESTS(r13_type1_tests), BC_INF, false, false, false,
+		  0, 0, false },
 	};
 
 	*n = sizeof all / sizeof all[0];
@@ -541,6 +549,23 @@ enum bc_status bc_std_eval(const struct bc_vehicle *v, const struct bc_load *ld,
 	}
 	case BC_TEST_PARTIAL:
 		return partial_failure(v, ld, t, in, out);
+	case BC_TEST_R13_TYPE1: {
+		struct bc_th_opts o;
+
+		if (!in->thermal)
+			return BC_EINVAL;
+		o = *in->thermal;
+		o.ld = ld;
+		st = bc_r13_type1(v, &o, in->category, in->max_speed_mps, in->hot_stop_mps, in->hot_pressure_pa, &out->type1);
+		if (st != BC_OK)
+			return st;
+		out->limit = t->a * out->type1.cold.mfdd;
+		out->value = out->type1.hot.mfdd;
+		out->margin = out->value / out->limit - 1;
+		out->pass = out->value >= out->limit;
+		out->pressure_pa = out->type1.hot.pressure;
+		return isfinite(out->value) && isfinite(out->limit) ? BC_OK : BC_ENOROOT;
+	}
 	case BC_TEST_FMVSS121:
 		st = fmvss121_stop(v, ld, t, in, out);
 		if (st != BC_OK)

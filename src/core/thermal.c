@@ -195,6 +195,13 @@ static void brake_forces(struct bc_th_run *r, double t, const double *x, double 
 	if (r->phase != BC_TH_APPLY && r->phase != BC_TH_DESCENT)
 		return;
 	gain_factors(r, x, kf);
+	if (r->phase == BC_TH_APPLY && r->ctrl != BC_TH_PRESSURE && r->o.fixed_shares) {
+		fb = r->ctrl == BC_TH_DECEL ? r->mass_eff_kg * r->ctrl_value : r->ctrl_value;
+		*pa = BC_NAN;
+		for (j = 0; j < r->n; j++)
+			f[j] = ramp_factor(r, &r->o.resp[j], t) * kf[j] * r->o.share[j] * fb;
+		return;
+	}
 	if (r->phase == BC_TH_APPLY && r->ctrl == BC_TH_PRESSURE) {
 		p = r->ctrl_value;
 	} else {
@@ -678,6 +685,72 @@ enum bc_status bc_th_descent(struct bc_th_run *r, double speed_mps, double durat
 		}
 	}
 	return BC_OK;
+}
+
+enum bc_status bc_r13_type1_row(int category, double *cap_mps, double *interval_s, int *n, bool *verified)
+{
+	/* R13 Annex 4 1.5.1.1 [V]: M2 100 km/h, 55 s, 15; N1 120 km/h, 55 s, 15;
+	 * M3, N2, N3 60 km/h, 60 s, 20. M1: R13-H's Type-I [U], 120 km/h, 45 s, 15. */
+	static const struct {
+		double cap_kmh, interval_s;
+		int n;
+		bool verified;
+	} rows[] = { [BC_CAT_M1] = { 120, 45, 15, false }, [BC_CAT_M2] = { 100, 55, 15, true },
+		     [BC_CAT_M3] = { 60, 60, 20, true },   [BC_CAT_N1] = { 120, 55, 15, true },
+		     [BC_CAT_N2] = { 60, 60, 20, true },   [BC_CAT_N3] = { 60, 60, 20, true } };
+
+	if (category <= BC_CAT_NONE || category > BC_CAT_N3)
+		return BC_EINVAL;
+	*cap_mps = rows[category].cap_kmh / 3.6;
+	*interval_s = rows[category].interval_s;
+	*n = rows[category].n;
+	*verified = rows[category].verified;
+	return BC_OK;
+}
+
+enum bc_status bc_r13_type1(const struct bc_vehicle *v, const struct bc_th_opts *o, int category, double vmax_mps,
+			    double hot_v, double hot_pa, struct bc_r13_type1_out *out)
+{
+	struct bc_th_run r, twin;
+	double cap;
+	bool verified;
+	enum bc_status st;
+	int k;
+
+	memset(out, 0, sizeof *out);
+	st = bc_r13_type1_row(category, &cap, &out->interval_s, &out->n, &verified);
+	if (st != BC_OK || !(vmax_mps > 0) || !(hot_v > 0))
+		return BC_EINVAL;
+	out->v1 = fmin(0.8 * vmax_mps, cap);
+	out->v2 = out->v1 / 2;
+	st = bc_th_init(&r, v, o);
+	if (st != BC_OK)
+		return st;
+	r.on_row = NULL;
+	for (k = 0; k < out->n; k++) {
+		if (k > 0) {
+			double onset = fmax(k * out->interval_s, r.t);
+
+			st = bc_th_cruise(&r, out->v1, onset);
+			if (st != BC_OK)
+				return st;
+		}
+		st = bc_th_apply(&r, out->v1, out->v2, k ? BC_TH_PRESSURE : BC_TH_DECEL, k ? out->pressure : BC_R13_TYPE1_DECEL,
+				 &out->last);
+		if (st != BC_OK)
+			return st;
+		if (k == 0)
+			out->pressure = out->last.pressure;
+	}
+	if (!(hot_pa > 0))
+		hot_pa = out->pressure;
+	st = bc_th_apply(&r, hot_v, 0, BC_TH_PRESSURE, hot_pa, &out->hot);
+	if (st != BC_OK)
+		return st;
+	st = bc_th_init(&twin, v, o);
+	if (st == BC_OK)
+		st = bc_th_apply(&twin, hot_v, 0, BC_TH_PRESSURE, hot_pa, &out->cold);
+	return st;
 }
 
 /* int over [ua, ub] of (qa + m (u - ua)) / sqrt(t - u) du, t >= ub */
