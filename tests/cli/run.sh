@@ -302,7 +302,7 @@ run_json retarder-power "$T/rf3.json" retarder $MT --speed 36km/h --power 246kW
 jcheck retarder-power "$T/rf3.json" force 24600 1e-6
 expect_usage retarder-heavy "--force: the retarding force 500.0 kN is not below the weight" retarder $MT --speed 10km/h --force 500kN
 sed 's/retarder: { deceleration: 0.048 g/retarder: { deceleration: 1.2 g/' $MT >"$T/rh.yaml"
-expect_usage retarder-heavy-file "rh.yaml:59:27: retarder: the retarding force" retarder "$T/rh.yaml"
+expect_usage retarder-heavy-file "rh.yaml:$(grep -n '^retarder:' "$T/rh.yaml" | cut -d: -f1):27: retarder: the retarding force" retarder "$T/rh.yaml"
 expect_usage retarder-none "or 'retarder:' in" retarder vehicles/gillespie-car.yaml --speed 30km/h
 expect_usage retarder-nospeed "retarder needs --speed" retarder $MT --force 10kN
 expect_usage retarder-two "give one of --decel, --force and --power" retarder $MT --speed 1km/h --force 1kN --power 1kW
@@ -2122,5 +2122,164 @@ expect_usage "driveline locks mid-stop" "lock on the engine" stop $PF --speed 40
 run_json "no-aero at v0" "$T/na.json" stop $PF --mu 1.4 --speed 110km/h --no-aero \
 	--set 'friction={speed: {table: [[0 km/h, 1], [200 km/h, 0.88]]}}'
 jcheck "no-aero at v0" "$T/na.json" brake_force "$(awk -v a="$($JGET "$T/na.json" axles.0.force)" -v b="$($JGET "$T/na.json" axles.1.force)" 'BEGIN { printf "%.12g", a + b }')" 1e-6
+# ---- SPEC 4.16: brake temperatures and fade ----
+TPC=tests/cli/data/thermal-pcbrake.yaml
+TRP=tests/cli/data/thermal-repeat.yaml
+TDH=tests/cli/data/thermal-downhill.yaml
+SU=vehicles/surrey-fwd-car.yaml
+# PC-BRAKE TEMPERATURE 2013 single stop (Limpert & Gamero) with g0, 0.8 g:
+# t_s 4.5565 s, gamma 0.864843, q0 2.93867e6 W/m^2, peak 548.23 K (527.14 F)
+# at t_s / 2 = 2.2782 s, depth 8.51 mm (the seed prints 527.1 F with the
+# exact 4/(3 sqrt(2 pi)), 523.1 F with its 0.527: the exact one is used)
+run_json "thermal pcbrake" "$T/tp.json" thermal $TPC --speed 117.28ft/s --decel 0.8g --slip 0.08
+jcheck "pcbrake t_s" "$T/tp.json" applications.0.duration 4.5565 5e-5
+jcheck "pcbrake gamma" "$T/tp.json" axles.0.heat_partition 0.864843 5e-7
+jcheck "pcbrake q0" "$T/tp.json" axles.0.surface.heat_flux_initial 2.93867e6 5
+jcheck "pcbrake peak" "$T/tp.json" axles.0.surface.peak_temperature 548.23 0.005
+jcheck "pcbrake peak time" "$T/tp.json" axles.0.surface.peak_time 2.2782 0.0005
+jcheck "pcbrake depth" "$T/tp.json" axles.0.surface.penetration_depth 0.00851 0.000005
+jstr "pcbrake semi-infinite" "$T/tp.json" axles.0.surface.semi_infinite_valid true
+jstr "pcbrake rear no surface keys" "$T/tp.json" axles.1.surface null
+jcheck "pcbrake ambient 100 degF" "$T/tp.json" ambient_temperature 310.92777777777775 1e-9
+bc thermal $TPC --speed 117.28ft/s --decel 0.8g --slip 0.08 -u us >"$T/tp.txt" 2>&1 && grep -q 'T surface' "$T/tp.txt" &&
+	grep -q '\[degF\]' "$T/tp.txt" && grep -q '527\.1' "$T/tp.txt" && ok || bad "pcbrake -u us: $(head -3 "$T/tp.txt")"
+# repeated stops: T_n - T_amb = dT (1 - e^{-n beta}) / (1 - e^{-beta}), dT 50 K, beta 0.1
+run_json "thermal repeated" "$T/tr.json" thermal $TRP --speed 31.6227766016838m/s --decel 10m/s^2 --stops 50 --interval 600 --every 600
+for n in 1 2 5 10 15 20 50; do
+	want=$(awk -v n=$n 'BEGIN { b = 0.1; printf "%.9g", 50 * (1 - exp(-n * b)) / (1 - exp(-b)) }')
+	v=$($JGET "$T/tr.json" applications.$((n - 1)).axles.0.temperature_end)
+	awk -v v="$v" -v w="$want" 'BEGIN { r = (v - 293.15 - w) / w; exit !(r < 5e-4 && r > -5e-4) }' && ok ||
+		bad "repeated stop $n: $v - 293.15 vs the series $want (0.05 %)"
+done
+jstr "repeated mode" "$T/tr.json" mode cycle
+# the downhill: (P / hA)(1 - e^{-t/tau}), 25.25, 111.30, 217.12, 343.46 K
+run_json "thermal downhill" "$T/td.json" thermal $TDH --descent --speed 10m/s --grade -5% --time 1800s --every 60
+i=0
+for pair in 1:25.25 5:111.30 12:217.12 30:343.46; do
+	v=$($JGET "$T/td.json" rows.${pair%%:*}.temperature_front)
+	near "$v" "$(awk -v a="${pair#*:}" 'BEGIN { printf "%.6f", a + 293.15 }')" 0.005 && ok || bad "downhill row ${pair%%:*}: $v"
+done
+jcheck "downhill time constant" "$T/td.json" axles.0.time_constant 920 1e-9
+jcheck "downhill brake force" "$T/td.json" brake_force 800.0078 0.001
+# the energy balance: brakes + rolling + drag + retarder = kinetic + potential (1e-6)
+for args in "$SU --speed 100km/h --decel 0.7g --stops 5 --interval 30 --grade -3%" \
+	"vehicles/mining-truck.yaml --descent --speed 25km/h --grade -9% --distance 2km" \
+	"vehicles/mining-truck.yaml --speed 40km/h --decel 0.25g --stops 3 --interval 60"; do
+	# shellcheck disable=SC2086
+	bc thermal $args -f json >"$T/te.json" 2>/dev/null
+	awk -v b="$($JGET "$T/te.json" brake_energy)" -v r="$($JGET "$T/te.json" rolling_energy)" \
+		-v d="$($JGET "$T/te.json" drag_energy)" -v t="$($JGET "$T/te.json" retarder_energy)" \
+		-v k="$($JGET "$T/te.json" kinetic_energy)" -v p="$($JGET "$T/te.json" potential_energy)" \
+		'BEGIN { x = b + r + d + t; y = k + p; e = x - y; if (e < 0) e = -e; exit !(y > 0 && e <= 1e-6 * y) }' &&
+		ok || bad "energy balance: thermal $args"
+	# each brake: heat = stored + convected + radiated
+	for j in 0 1; do
+		awk -v q="$($JGET "$T/te.json" axles.$j.heat)" -v s="$($JGET "$T/te.json" axles.$j.heat_stored)" \
+			-v c="$($JGET "$T/te.json" axles.$j.heat_convected)" -v r="$($JGET "$T/te.json" axles.$j.heat_radiated)" \
+			'BEGIN { e = q - s - c - r; if (e < 0) e = -e; exit !(q > 0 && e <= 1e-6 * q) }' && ok ||
+			bad "heat balance axle $j: thermal $args"
+	done
+done
+# Type-II: g0 sin(atan 0.06) x 6000 m = 3524.06 J/kg in 720 s = 4.8945 W/kg; 7 %: 4108.74
+run_json "type2" "$T/t2.json" thermal vehicles/mining-truck.yaml --preset ece-r13-type2
+jcheck "type2 energy" "$T/t2.json" specific_energy 3524.06 0.005
+jcheck "type2 power" "$T/t2.json" specific_power 4.8945 0.00005
+jstr "type2 unverified" "$T/t2.json" preset.verified false
+jstr "type2 retarder holds" "$T/t2.json" retarder_holds true
+run_json "type2a" "$T/t2a.json" thermal vehicles/mining-truck.yaml --preset ece-r13-type2a
+jcheck "type2a energy" "$T/t2a.json" specific_energy 4108.74 0.005
+# Type-I: the category's row, the first application at 3 m/s^2, its pressure held
+run_json "type1 M2" "$T/t1.json" thermal $SU --preset ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
+jcheck "type1 v1" "$T/t1.json" preset.initial_speed 22.2222222222 1e-9
+jcheck "type1 n" "$T/t1.json" preset.applications 15 0
+jcheck "type1 interval" "$T/t1.json" preset.interval 55 0
+jstr "type1 verified" "$T/t1.json" preset.verified true
+jcheck "type1 held" "$T/t1.json" applications.14.pressure "$($JGET "$T/t1.json" applications.0.pressure)" 1e-6
+jcheck "type1 first decel" "$T/t1.json" applications.0.mean_deceleration 3 1e-6
+jcheck "type1 hot ratio" "$T/t1.json" hot_stop.mfdd_ratio 1 1e-9
+run_json "type1 M1" "$T/t1m.json" thermal $SU --preset ece-r13-type1 --category M1 --max-speed 180km/h
+jstr "type1 M1 unverified" "$T/t1m.json" preset.verified false
+jcheck "type1 M1 row" "$T/t1m.json" preset.interval 45 0
+# fade with the pressure held lengthens the later stops; held deceleration does not
+FADE='brakes.front.thermal.fade=[[100 degC, 1], [300 degC, 0.85], [500 degC, 0.6]]'
+run_json "fade hold" "$T/fh.json" thermal $SU --speed 100km/h --decel 0.6g --stops 10 --interval 30 --hold --set "$FADE"
+awk -v a="$($JGET "$T/fh.json" applications.0.duration)" -v b="$($JGET "$T/fh.json" applications.9.duration)" \
+	-v r="$($JGET "$T/fh.json" applications.9.performance_ratio)" 'BEGIN { exit !(b > a && r < 1) }' && ok || bad "held pressure: fade does not lengthen"
+run_json "fade decel" "$T/fd.json" thermal $SU --speed 100km/h --decel 0.6g --stops 10 --interval 30 --set "$FADE"
+jcheck "held decel keeps the stop" "$T/fd.json" applications.9.duration "$($JGET "$T/fd.json" applications.0.duration)" 1e-6
+run_json "no-fade" "$T/fn.json" thermal $SU --speed 100km/h --decel 0.6g --stops 10 --interval 30 --hold --set "$FADE" --no-fade
+jcheck "no-fade every stop alike" "$T/fn.json" applications.9.duration "$($JGET "$T/fn.json" applications.0.duration)" 1e-6
+jstr "no-fade flag" "$T/fn.json" fade_applied false
+# temperatures rise with n in a uniform cycle from ambient
+awk -v a="$($JGET "$T/fd.json" applications.3.axles.0.temperature_end)" -v b="$($JGET "$T/fd.json" applications.4.axles.0.temperature_end)" \
+	'BEGIN { exit !(b > a) }' && ok || bad "temperatures do not rise with n"
+# stop's end temperature is thermal --no-fade's
+run_json "stop temperatures" "$T/st.json" stop $SU --speed 100km/h --decel 0.8g
+run_json "thermal no-fade twin" "$T/stt.json" thermal $SU --speed 100km/h --decel 0.8g --no-fade
+jcheck "stop T end = thermal's" "$T/st.json" axles.0.temperature_end "$($JGET "$T/stt.json" axles.0.temperature_end)" 1e-8
+jcheck "stop T start" "$T/st.json" axles.1.temperature_start 293.15 1e-9
+bc stop vehicles/gillespie-car.yaml --speed 100km/h --decel 0.8g -f json >"$T/sg.json"
+grep -q temperature "$T/sg.json" && bad "stop without thermal keys has temperatures" || ok
+# simulate: a temperature column per axle, summary.axles temperature_end
+run_json "simulate temperatures" "$T/sm.json" simulate $SU --speed 100km/h --pressure step:7MPa@0 --every 0.5
+awk -v a="$($JGET "$T/sm.json" rows.0.temperature_front)" -v b="$($JGET "$T/sm.json" summary.axles.0.temperature_end)" \
+	'BEGIN { exit !(a > 293.14 && a < 293.16 && b > 330) }' && ok || bad "simulate temperatures"
+bc simulate vehicles/gillespie-car.yaml --speed 100km/h --pressure step:7MPa@0 -f csv | head -1 | grep -q temperature &&
+	bad "simulate without thermal keys has temperatures" || ok
+# show: gamma and its source
+run_json "show thermal" "$T/sh.json" show $SU
+jstr "show gamma source" "$T/sh.json" axles.0.thermal.heat_partition_source pad
+jcheck "show gamma" "$T/sh.json" axles.0.thermal.heat_partition 0.864843 5e-7
+jstr "show faces" "$T/sh.json" axles.1.thermal.faces 2
+bc show vehicles/gillespie-car.yaml -f json | grep -q '"thermal"' && bad "show without keys has thermal" || ok
+# a cycle file
+printf 'time,initial_speed,final_speed,decel\n0,27.78,0,6\n60,22.22,5,4\n150,30,10,5\n' >"$T/cy.csv"
+run_json "cycle" "$T/cy.json" thermal $SU --cycle "$T/cy.csv"
+jcheck "cycle applications" "$T/cy.json" applications.2.start_time 150 1e-9
+jcheck "cycle v2" "$T/cy.json" applications.1.final_speed 5 1e-12
+printf 'time,v1,v2,decel\n0,27.78,0,6\n' >"$T/cyb.csv"
+expect_usage "cycle header" "cyb.csv:1:1: expected the header" thermal $SU --cycle "$T/cyb.csv"
+printf 'time,initial_speed,final_speed,decel\n0,27.78,0,6\n0,22,0,4\n' >"$T/cyc.csv"
+expect_usage "cycle times" "cyc.csv:3:1: times increase" thermal $SU --cycle "$T/cyc.csv"
+# a hot stop and its cold twin; --t-end cools on
+run_json "hot stop" "$T/hs.json" thermal $SU --speed 100km/h --decel 0.6g --stops 5 --interval 30 --hot-stop 100km/h --set "$FADE"
+awk -v r="$($JGET "$T/hs.json" hot_stop.mfdd_ratio)" 'BEGIN { exit !(r < 1 && r > 0.5) }' && ok || bad "hot stop ratio"
+run_json "t-end" "$T/tt.json" thermal $SU --speed 100km/h --decel 0.6g --t-end 600
+jcheck "t-end time" "$T/tt.json" time 600 1e-9
+# table and CSV run; CSV holds the rows
+bc thermal $SU --speed 100km/h --decel 0.6g -f csv >"$T/t.csv" && grep -q 'temperature_front' "$T/t.csv" && ok || bad "thermal csv"
+# bad options: usage errors naming the option, exit 2, nothing on stdout
+expect_usage "thermal --stops 0" "--stops" thermal $SU --speed 100km/h --decel 0.6g --stops 0 --interval 30
+expect_usage "thermal --slip 1" "--slip must lie in [0, 1)" thermal $SU --speed 100km/h --decel 0.6g --slip 1
+expect_usage "thermal --every 0" "--every must be > 0" thermal $SU --speed 100km/h --decel 0.6g --every 0
+expect_usage "thermal uphill descent" "--grade" thermal $SU --descent --speed 30km/h --grade 5% --time 60
+expect_usage "thermal preset" "--preset: expected ece-r13-type1" thermal $SU --preset fmvss135
+expect_usage "type1 category" "needs the vehicle's category" thermal $SU --preset ece-r13-type1 --max-speed 100km/h
+expect_usage "type1 max speed" "needs the maximum speed" thermal $SU --preset ece-r13-type1 --category M2
+expect_usage "preset with --speed" "--speed is not taken with it" thermal $SU --preset ece-r13-type1 --category M2 --speed 10km/h
+expect_usage "thermal --mu" "--mu" thermal $SU --speed 100km/h --mu 0.8
+expect_usage "thermal no keys" "thermal needs brakes.AXLE.thermal.rotor.mass" thermal vehicles/gillespie-car.yaml --speed 100km/h --decel 0.6g
+expect_usage "thermal no control" "say how hard it brakes" thermal $SU --speed 100km/h
+expect_usage "thermal over limit" "above the" thermal vehicles/mining-truck.yaml --speed 30km/h --pressure 1MPa
+expect_usage "thermal bare ambient" "outside 150-3000 K" thermal $SU --speed 100km/h --decel 0.6g --ambient 20
+expect_usage "thermal category" "--category: expected M1" thermal $SU --preset ece-r13-type1 --category X9 --max-speed 100km/h
+# check --standard ece-r13-type1
+run_json "check type1" "$T/ck.json" check $SU --standard ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
+jstr "check type1 test" "$T/ck.json" tests.0.name hot-vs-type0
+jstr "check type1 clause" "$T/ck.json" tests.0.clause "Annex 4 1.5.3.1.1"
+jstr "check type1 category" "$T/ck.json" category M2
+jcheck "check type1 limit" "$T/ck.json" tests.0.limit "$(awk -v m="$($JGET "$T/ck.json" tests.0.hot_stop.mfdd_cold)" 'BEGIN { printf "%.12g", 0.6 * m }')" 1e-9
+expect_usage "check type1 hot stop" "needs --hot-stop V" check $SU --standard ece-r13-type1 --category M2 --max-speed 100km/h
+run_json "check type1 M1" "$T/ck1.json" check $SU --standard ece-r13-type1 --category M1
+jstr "check type1 M1 n/a" "$T/ck1.json" applicable false
+expect_usage "check type1 no keys" "thermal keys" check vehicles/gillespie-car.yaml --standard ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
+# the category: ece-r13h and ece-r13-n1 are not applicable on another
+run_json "r13h on N1" "$T/c13.json" check vehicles/gillespie-car.yaml --standard ece-r13h --set category=N1
+jstr "r13h on N1 n/a" "$T/c13.json" applicable false
+run_json "r13-n1 on M1" "$T/c14.json" check vehicles/gillespie-car.yaml --standard ece-r13-n1 --set category=M1
+jstr "r13-n1 on M1 n/a" "$T/c14.json" applicable false
+bc check vehicles/gillespie-car.yaml --standard ece-r13h --set category=M1 -f json >"$T/c15.json" # exit 1: it fails R13-H
+jstr "r13h on M1 applies" "$T/c15.json" applicable true
+bc diagram vehicles/gillespie-car.yaml --kind adhesion --set category=N1 >"$T/dn.svg" && grep -q 'N1 corridor' "$T/dn.svg" && ok || bad "diagram category from the file"
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
