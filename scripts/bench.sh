@@ -51,6 +51,10 @@ bench "diagram --kind force (triangles)" diagram vehicles/gillespie-car.yaml
 bench "diagram --kind adhesion" diagram vehicles/gillespie-car.yaml --kind adhesion
 bench "proportion --optimize --also-gain-ratio (3 variables)" proportion tests/proportion/no-valve-passes.yaml --optimize --also-gain-ratio
 bench "bias, default sweep (21 speeds), PoliTo" bias vehicles/polito-fsae.yaml
+bench "thermal, one stop with the surface estimate, Surrey" thermal vehicles/surrey-fwd-car.yaml --speed 100km/h --decel 0.8g
+bench "thermal --preset ece-r13-type1 M2 (15 stops, cold twins)" thermal vehicles/surrey-fwd-car.yaml --preset ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
+bench "thermal --preset ece-r13-type2, mining truck (720 s)" thermal vehicles/mining-truck.yaml --preset ece-r13-type2
+bench "check ece-r13-type1 N3, mining truck" check vehicles/mining-truck.yaml --standard ece-r13-type1 --category N3 --max-speed 50km/h --hot-stop 40km/h
 bench "stop --mu at 110 km/h with downforce, PoliTo (quadrature)" stop vehicles/polito-fsae.yaml --speed 110km/h --mu 1.4
 bench "size --balance-bar, MIT" size tests/cli/data/mit-fsae.yaml --balance-bar --front-share 0.708146 --target-decel 14.819m/s^2 --pedal-force 1000N
 echo

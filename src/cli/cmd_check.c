@@ -372,6 +372,7 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 	if (type1) {
 		/* SPEC 4.16: the thermal keys, the category's row, the hot stop */
 		bc_out_str(d, obj, "category", "Category", bc_category_name(in.category));
+		bc_out_json_only(obj); /* the standards' table keeps its columns */
 		if (!bc_vehicle_has_thermal(v)) {
 			bc_err_set(&c->e, "check --standard ece-r13-type1 needs the brakes' thermal keys: "
 				   "thermal.rotor.mass and thermal.rotor.specific_heat on every braked axle");

@@ -55,7 +55,8 @@ static const struct bc_optdef thermal_opts[] = {
 
 const struct bc_optset bc_thermal_optset = BC_OPTSET(thermal_opts);
 
-#define MAX_APPS 1000 /* applications in a run (a cycle file's rows) */
+#define MAX_APPS 1000   /* applications in a run (a cycle file's rows) */
+#define MAX_ROWS 100000 /* rows written (a warning says when more were due) */
 
 struct cycle_row {
 	double t, v1, v2, value;
@@ -222,15 +223,21 @@ static const char *kept(struct bc_doc *d, const char *prefix, const char *name)
 	return bc_doc_keep(d, buf);
 }
 
-/* The error of a run's status, naming the application. */
+/* The error of a run's status, naming the application (0: the hot stop). */
 static int run_error(struct bc_cli *c, enum bc_status st, int app, const struct bc_th_app_out *o)
 {
+	char what[40];
+
+	if (app > 0)
+		snprintf(what, sizeof what, "application %d", app);
+	else
+		snprintf(what, sizeof what, "the hot stop");
 	if (st == BC_ENOSTOP && o && isfinite(o->fail_time))
-		bc_err_set(&c->e, "thermal: application %d: the brakes no longer slow the vehicle at t = %.2f s, "
-			   "%.2f km/h (fade, or the retarding force at its onset is not > 0)", app, o->fail_time,
+		bc_err_set(&c->e, "thermal: %s: the brakes no longer slow the vehicle at t = %.2f s, "
+			   "%.2f km/h (fade, or the retarding force at its onset is not > 0)", what, o->fail_time,
 			   o->fail_speed * 3.6);
 	else
-		bc_err_set(&c->e, "thermal: application %d: %s", app, bc_status_str(st));
+		bc_err_set(&c->e, "thermal: %s: %s", what, bc_status_str(st));
 	return BC_EXIT_USAGE;
 }
 
@@ -641,6 +648,15 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--hot-stop must be > 0");
 		return BC_EXIT_USAGE;
 	}
+	if (seen(&a, O_COOLING) && !(a.cooling >= 0)) {
+		bc_err_set(&c->e, "--cooling-speed must be >= 0");
+		return BC_EXIT_USAGE;
+	}
+	if (seen(&a, O_HOT_STOP) && !a.hot_opt && (seen(&a, O_DESCENT) || (a.preset && strcmp(a.preset, "ece-r13-type1")))) {
+		bc_err_set(&c->e, "--hot-stop after a descent needs --hot-pressure or --hot-pedal-force (a descent "
+			   "has no application pressure of its own to repeat)");
+		return BC_EXIT_USAGE;
+	}
 	if (a.hot_opt && !seen(&a, O_HOT_STOP)) {
 		bc_err_set(&c->e, "--hot-pressure and --hot-pedal-force need --hot-stop");
 		return BC_EXIT_USAGE;
@@ -722,7 +738,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		bc_out_num(d, po, "initial_speed", "Initial speed", BC_Q_SPEED, 2, p->descent ? pl.descent_speed : apps[0].v1);
 		bc_out_num(d, po, "final_speed", "Final speed", BC_Q_SPEED, 2, p->descent ? pl.descent_speed : apps[0].v2);
 		bc_out_num(d, po, "interval", "Interval", BC_Q_TIME, 1, p->descent ? BC_NAN : pl.interval);
-		bc_out_num(d, po, "applications", "Applications", BC_Q_COUNT, 0, p->descent ? 0 : pl.napps);
+		bc_out_num(d, po, "applications", "Applications", BC_Q_COUNT, 0, p->descent ? BC_NAN : pl.napps);
 		bc_out_num(d, po, "deceleration", "First application's deceleration", BC_Q_ACCEL, 2,
 			   p->descent ? BC_NAN : BC_R13_TYPE1_DECEL);
 		if (p->descent) {
@@ -732,6 +748,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 	}
 	run->on_row = on_row;
 	run->row_ctx = &rc;
+	run->rows_left = MAX_ROWS + 1; /* one more: the warning's */
 	if (pl.mode == 2) {
 		double fret = pl.retarder ? retarder_force(c, pl.descent_speed) : 0.0;
 
@@ -843,9 +860,9 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 											   dout.retarder_holds);
 		bc_out_num(d, r, "pressure", "Application pressure at the start", BC_Q_PRESSURE, 1, dout.pressure);
 		/* g0 sin(theta) times the distance, per kg, and per second */
-		bc_out_num(d, r, "specific_energy", "Potential energy per mass", BC_Q_NONE, 2,
+		bc_out_num(d, r, "specific_energy", "Potential energy per mass [J/kg]", BC_Q_NONE, 2,
 			   w / c->load->mass_kg * sin(th) * pl.descent_speed * pl.descent_time);
-		bc_out_num(d, r, "specific_power", "Potential power per mass", BC_Q_NONE, 4,
+		bc_out_num(d, r, "specific_power", "Potential power per mass [W/kg]", BC_Q_NONE, 4,
 			   w / c->load->mass_kg * sin(th) * pl.descent_speed);
 	}
 	/* each axle */
@@ -953,7 +970,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		run->on_row = NULL;
 		st = bc_th_apply(run, a.hot_stop, 0, BC_TH_PRESSURE, p, &hot);
 		if (st != BC_OK) {
-			rc_exit = run_error(c, st, pl.napps + 1, &hot);
+			rc_exit = run_error(c, st, 0, &hot);
 			goto out;
 		}
 		if (bc_th_init(twin, v, &o) != BC_OK || bc_th_apply(twin, a.hot_stop, 0, BC_TH_PRESSURE, p, &hot_cold) != BC_OK)
@@ -972,8 +989,10 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		goto out;
 	}
 	arr = bc_out_arr(d, r, "rows", "Rows");
-	for (i = 0; i < rc.n; i++)
+	for (i = 0; i < rc.n && i < MAX_ROWS; i++)
 		out_row(c, arr, row_keys, &rc.row[i]);
+	if (rc.n > MAX_ROWS)
+		fprintf(c->err, "brakecalc: warning: only the first %d rows are written (a larger --every)\n", MAX_ROWS);
 	rc_exit = BC_EXIT_OK;
 out:
 	free(rc.row);

@@ -54,7 +54,7 @@ static const struct bc_cmd commands[] = {
 	  "brakecalc check VEHICLE.yaml [--standard NAME] [--mu MU] [--speed V] [--grade G]\n"
 	  "       [--pedal-force F] [--wet-road]\n"
 	  "brakecalc check VEHICLE.yaml --standard ece-r13-type1 --hot-stop V [--hot-pressure P | --hot-pedal-force F]\n"
-	  "       [--category M2..N3] [--max-speed V]\n"
+	  "       [--category M1..N3] [--max-speed V]\n"
 	  "brakecalc check --list\n", &bc_check_optset },
 	{ "diagram", cmd_diagram, "SVG brake-force, adhesion-utilisation and efficiency diagrams",
 	  "brakecalc diagram VEHICLE.yaml [--kind force|adhesion|efficiency|coefficient] [-o|--output FILE.svg]\n"

@@ -102,6 +102,8 @@ struct bc_th_run {
 	double t_row;                 /* the next row's time */
 	double t_last_row;            /* the last row's (rows_out: one was emitted) */
 	bool rows_out;
+	long rows_left;               /* > 0: rows still wanted; at 0 no step ends on a row time (0 at init: no cap) */
+	bool rows_capped;
 	bc_th_row_fn on_row;
 	void *row_ctx;
 	struct bc_th_rec *rec;        /* NULL: no samples */

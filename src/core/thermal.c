@@ -350,10 +350,16 @@ void bc_th_emit_row(struct bc_th_run *r)
 
 	if (!r->on_row || (r->rows_out && !(r->t > r->t_last_row)))
 		return;
+	if (r->rows_capped)
+		return;
 	state_row(r, r->t, r->x, &row);
 	r->on_row(r->row_ctx, &row);
 	r->rows_out = true;
 	r->t_last_row = r->t;
+	if (r->rows_left > 0 && --r->rows_left == 0) {
+		r->rows_capped = true; /* no more rows: steps no longer end on their times */
+		r->t_row = BC_INF;
+	}
 }
 
 static void record(struct bc_th_run *r)
@@ -404,6 +410,8 @@ static void accept(struct bc_th_run *r, double t, const double *xn)
 	record(r);
 	if (r->on_row && t >= r->t_row - 1e-9 * fmax(1, fabs(t))) {
 		bc_th_emit_row(r);
+		if (r->rows_capped)
+			return;
 		r->t_row += r->o.every_s;
 		/* a row time the step passed by rounding is not emitted twice */
 		while (r->t_row <= t + 1e-9 * fmax(1, fabs(t)))
@@ -533,7 +541,7 @@ static void row_due(struct bc_th_run *r)
 {
 	if (r->on_row && r->t >= r->t_row - 1e-9 * fmax(1, fabs(r->t))) {
 		bc_th_emit_row(r);
-		while (r->t_row <= r->t + 1e-9 * fmax(1, fabs(r->t)))
+		while (!r->rows_capped && r->t_row <= r->t + 1e-9 * fmax(1, fabs(r->t)))
 			r->t_row += r->o.every_s;
 	}
 }
@@ -673,8 +681,9 @@ enum bc_status bc_th_descent(struct bc_th_run *r, double speed_mps, double durat
 	t_end = r->t + duration_s;
 	row_due(r);
 	while (r->t < t_end) {
-		/* one second at a time: the time p_max is first short is known to it */
-		st = advance(r, fmin(t_end, r->t + 1.0), 0, NULL);
+		/* a second at a time (or 1/20000 of a long descent): the time p_max
+		 * is first short is known to it */
+		st = advance(r, fmin(t_end, r->t + fmax(1.0, duration_s / 20000)), 0, NULL);
 		if (st != BC_OK)
 			return st;
 		if (r->fade_error)

@@ -28,14 +28,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static const char *const subs[] = { "show", "stop", "ideal", "efficiency", "proportion", "booster",
 					    "size", "help", "stpo", "retarder", "check", "diagram", "simulate",
-					    "air", "bias" };
+					    "air", "bias", "thermal" };
 	static const char *const files[] = { "vehicles/gillespie-car.yaml", "vehicles/surrey-fwd-car.yaml",
 					     "vehicles/mining-truck.yaml", "vehicles/gillespie-light-truck.yaml",
 					     "tests/proportion/no-valve-passes.yaml", "vehicles/truck-6x4.yaml",
 					     "vehicles/truck-4x2.yaml", "tests/cli/data/five-axle.yaml",
 					     "vehicles/tractor-semitrailer-3s2.yaml", "vehicles/car-caravan.yaml",
 					     "tests/cli/data/truck-drawbar.yaml", "vehicles/polito-fsae.yaml",
-					     "tests/cli/data/mit-fsae.yaml" };
+					     "tests/cli/data/mit-fsae.yaml", "tests/cli/data/thermal-pcbrake.yaml" };
 	static const char *const fmts[] = { "table", "csv", "json" };
 	char *argv[72], *buf, *p, *outbuf = NULL;
 	size_t outlen = 0;
@@ -78,6 +78,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		for (rc = 5; rc < argc; rc++)
 			if (strncmp(argv[rc], "--d", 3) == 0 || strncmp(argv[rc], "--t", 3) == 0 ||
 			    strncmp(argv[rc], "--ev", 4) == 0) {
+				free(buf);
+				return 0;
+			}
+	/* thermal runs stay short: at most 20 stops, and its --every, --time,
+	 * --distance and --t-end (and their abbreviations) are the CLI suite's */
+	if (strcmp(argv[1], "thermal") == 0)
+		for (rc = 5; rc < argc; rc++)
+			if (strncmp(argv[rc], "--ev", 4) == 0 || strncmp(argv[rc], "--ti", 4) == 0 ||
+			    strncmp(argv[rc], "--di", 4) == 0 || strncmp(argv[rc], "--t-", 4) == 0 ||
+			    (strncmp(argv[rc], "--st", 4) == 0 &&
+			     strtod(strchr(argv[rc], '=') ? strchr(argv[rc], '=') + 1 : rc + 1 < argc ? argv[rc + 1] : "0",
+				    NULL) > 20) ||
+			    (strncmp(argv[rc], "--in", 4) == 0 &&
+			     !(strtod(strchr(argv[rc], '=') ? strchr(argv[rc], '=') + 1 : rc + 1 < argc ? argv[rc + 1] : "0",
+				      NULL) < 1e4))) {
 				free(buf);
 				return 0;
 			}

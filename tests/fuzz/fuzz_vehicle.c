@@ -4,8 +4,50 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "vehicle_load.h"
+
+/* SPEC 4.16: a short stop and a cool-down heat each brake by its share of the
+ * work: heat = stored + convected + radiated, the energies balance, and no
+ * temperature is other than finite and above 0 K. */
+static void thermal(const struct bc_vehicle *v)
+{
+	static struct bc_th_run r;
+	struct bc_th_opts o;
+	struct bc_th_app_out out;
+	double eb = 0, ek;
+	int j;
+
+	if (!bc_vehicle_has_thermal(v) || bc_is_combination(v))
+		return;
+	memset(&o, 0, sizeof o);
+	o.ld = &v->loads[0];
+	o.ambient_k = v->ambient_k;
+	o.fade = o.aero = o.rolling = true;
+	for (j = 0; j < v->naxles; j++) {
+		o.initial_k[j] = v->ambient_k;
+		o.resp[j] = v->axle[j].response;
+	}
+	if (bc_th_init(&r, v, &o) != BC_OK || bc_th_apply(&r, 20, 0, BC_TH_DECEL, 4, &out) != BC_OK)
+		return;
+	ek = 0.5 * r.mass_eff_kg * 400;
+	for (j = 0; j < v->naxles; j++) {
+		const struct bc_thermal *th = &v->thermal[j];
+		double q = r.x[BC_TH_Q(r.n, j)], rest;
+
+		eb += r.x[BC_TH_W(r.n, j)];
+		if (!th->present)
+			continue;
+		rest = th->mass_kg * th->specific_heat * (r.x[BC_TH_T(r.n, j)] - o.initial_k[j]) + r.x[BC_TH_C(r.n, j)] +
+		       r.x[BC_TH_R(r.n, j)];
+		if (!(isfinite(r.x[BC_TH_T(r.n, j)]) && r.x[BC_TH_T(r.n, j)] > 0) ||
+		    !(fabs(q - rest) <= 1e-6 * fmax(fabs(q), 1) + 1e-9 * fabs(rest)))
+			abort();
+	}
+	if (!(fabs(eb + r.x[BC_TH_E_ROLL] + r.x[BC_TH_E_DRAG] + r.x[BC_TH_E_DRIVE] - ek - r.x[BC_TH_E_POT]) <= 1e-6 * ek))
+		abort();
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -269,6 +311,7 @@ static void exercise(const struct bc_vehicle *v)
 		bc_requirements_min_margin(v, v->reqs, v->nreqs, NULL);
 	standards(v);
 	air(v);
+	thermal(v);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
