@@ -168,6 +168,12 @@ void bc_cli_speed_aero(struct bc_cli *c, struct bc_onode *o, const struct bc_spe
 int bc_cli_gear_opt(struct bc_cli *c, const char *opt, const char *arg, int *gear);
 int bc_cli_gear_check(struct bc_cli *c, int gear);
 int bc_cli_gear_locks(struct bc_cli *c, const struct bc_vehicle *v, int gear, double mu, double v_hi, double v_lo);
+/* --category's value (SPEC 4.16): M1 .. N3; -1 with c->e naming the option. */
+int bc_cli_category(struct bc_cli *c, const char *opt, const char *arg, int *category);
+/* The line pressure a pedal force makes through the pedal, booster and
+ * master cylinder (SPEC 4.6); what names the command for a missing key
+ * ("stop --pedal-force"), opt the option. -1 with c->e set. */
+int bc_cli_pedal_pressure(struct bc_cli *c, const char *what, const char *opt, double pedal_n, double *pa);
 /* --mu 0.3,0.81: values in [1e-6, 10] appended to mu[*n], at most max. */
 int bc_cli_mu_list(struct bc_cli *c, const char *arg, double *mu, size_t max, size_t *n);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);

@@ -441,3 +441,28 @@ int bc_cli_mu_list(struct bc_cli *c, const char *arg, double *mu, size_t max, si
 	}
 	return 0;
 }
+
+int bc_cli_category(struct bc_cli *c, const char *opt, const char *arg, int *category)
+{
+	*category = bc_category_parse(arg);
+	if (*category == BC_CAT_NONE) {
+		bc_err_set(&c->e, "%s: expected M1, M2, M3, N1, N2 or N3, got '%s'", opt, arg);
+		return -1;
+	}
+	return 0;
+}
+
+int bc_cli_pedal_pressure(struct bc_cli *c, const char *what, const char *opt, double pedal_n, double *pa)
+{
+	const struct bc_vehicle *v = &c->vdoc.v;
+
+	if (!v->hyd.present)
+		return bc_cli_needs(c, what, "hydraulics"), -1;
+	if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
+		return bc_cli_needs(c, what, "hydraulics.booster.ratio"), -1;
+	if (!(pedal_n >= 0) || bc_line_pressure(&v->hyd, pedal_n, pa) != BC_OK) {
+		bc_err_set(&c->e, "%s: must be >= 0", opt);
+		return -1;
+	}
+	return 0;
+}

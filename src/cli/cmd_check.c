@@ -42,13 +42,7 @@ static int check_opt(struct bc_cli *c, void *state, int id, const char *opt, con
 		}
 		return 0;
 	case O_GRADE: return bc_cli_qty(c, opt, arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
-	case O_CATEGORY:
-		a->category = bc_category_parse(arg);
-		if (a->category == BC_CAT_NONE) {
-			bc_err_set(&c->e, "%s: expected M1, M2, M3, N1, N2 or N3, got '%s'", opt, arg);
-			return -1;
-		}
-		return 0;
+	case O_CATEGORY: return bc_cli_category(c, opt, arg, &a->category);
 	case O_MAXSPEED:
 	case O_HOT_STOP:
 		if (bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, id == O_MAXSPEED ? &a->max_speed : &a->hot_stop))
@@ -398,15 +392,10 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 		in.hot_pressure_pa = BC_NAN;
 		if (BC_SEEN(a, O_HOT_P)) {
 			in.hot_pressure_pa = a->hot_value;
-		} else if (BC_SEEN(a, O_HOT_PEDAL)) {
-			if (!v->hyd.present)
-				return bc_cli_needs(c, "check --hot-pedal-force", "hydraulics"), -1;
-			if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
-				return bc_cli_needs(c, "check --hot-pedal-force", "hydraulics.booster.ratio"), -1;
-			if (bc_line_pressure(&v->hyd, a->hot_value, &in.hot_pressure_pa) != BC_OK) {
-				bc_err_set(&c->e, "--hot-pedal-force: no line pressure");
-				return -1;
-			}
+		} else if (BC_SEEN(a, O_HOT_PEDAL) &&
+			   bc_cli_pedal_pressure(c, "check --hot-pedal-force", "--hot-pedal-force", a->hot_value,
+						 &in.hot_pressure_pa)) {
+			return -1;
 		}
 		memset(&th, 0, sizeof th);
 		th.ambient_k = v->ambient_k;

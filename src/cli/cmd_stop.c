@@ -104,16 +104,8 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
  * cylinder (SPEC 4.6). */
 static int pedal_pressure(struct bc_cli *c, const struct stop_args *a, double pedal_n, double *pa)
 {
-	const struct bc_vehicle *v = &c->vdoc.v;
-
-	if (!v->hyd.present)
-		return bc_cli_needs(c, "stop --pedal-force", "hydraulics"), -1;
-	if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
-		return bc_cli_needs(c, "stop --pedal-force", "hydraulics.booster.ratio"), -1;
-	if (!(pedal_n >= 0) || bc_line_pressure(&v->hyd, pedal_n, pa) != BC_OK) {
-		bc_err_set(&c->e, "--pedal-force: must be >= 0");
+	if (bc_cli_pedal_pressure(c, "stop --pedal-force", "--pedal-force", pedal_n, pa))
 		return -1;
-	}
 	if (BC_SEEN(a, O_PEDAL_LIMIT) && pedal_n > a->pedal_limit && !BC_SEEN(a, O_OVER_LIMIT)) {
 		bc_err_set(&c->e, "--pedal-force: %g N is above --pedal-force-limit %g N; --allow-over-limit computes "
 			   "it anyway", pedal_n, a->pedal_limit);

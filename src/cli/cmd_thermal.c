@@ -119,13 +119,7 @@ static int thermal_opt(struct bc_cli *c, void *state, int id, const char *opt, c
 	case O_COOLING: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->cooling);
 	case O_CYCLE: a->cycle = arg; return 0;
 	case O_PRESET: a->preset = arg; return 0;
-	case O_CATEGORY:
-		a->category = bc_category_parse(arg);
-		if (a->category == BC_CAT_NONE) {
-			bc_err_set(&c->e, "%s: expected M1, M2, M3, N1, N2 or N3, got '%s'", opt, arg);
-			return -1;
-		}
-		return 0;
+	case O_CATEGORY: return bc_cli_category(c, opt, arg, &a->category);
 	case O_MAXSPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->max_speed);
 	case O_GRADE: return bc_cli_qty(c, opt, arg, BC_DIM_NONE, BC_QF_GRADE, &a->grade);
 	case O_DISTANCE: return bc_cli_qty(c, opt, arg, BC_DIM_LENGTH, 0, &a->distance);
@@ -341,23 +335,6 @@ struct plan {
 	bool retarder;
 };
 
-static int line_pressure(struct bc_cli *c, const char *opt, double pedal_n, double *pa)
-{
-	const struct bc_vehicle *v = &c->vdoc.v;
-	char what[64];
-
-	snprintf(what, sizeof what, "thermal %s", opt);
-	if (!v->hyd.present)
-		return bc_cli_needs(c, what, "hydraulics"), -1;
-	if (v->hyd.booster.present && isnan(v->hyd.booster.ratio))
-		return bc_cli_needs(c, what, "hydraulics.booster.ratio"), -1;
-	if (!(pedal_n >= 0) || bc_line_pressure(&v->hyd, pedal_n, pa) != BC_OK) {
-		bc_err_set(&c->e, "%s: must be >= 0", opt);
-		return -1;
-	}
-	return 0;
-}
-
 /* The heaviest load, or the gvwr role's (a preset's laden load). */
 static void laden_load(struct bc_cli *c)
 {
@@ -526,7 +503,7 @@ static int make_plan(struct bc_cli *c, struct thermal_args *a, struct plan *pl, 
 	if (a->ctrl_opt == O_PEDAL) {
 		double pa;
 
-		if (line_pressure(c, "--pedal-force", a->value, &pa))
+		if (bc_cli_pedal_pressure(c, "thermal --pedal-force", "--pedal-force", a->value, &pa))
 			return -1;
 		a->value = pa;
 	}
@@ -677,7 +654,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 	if (make_plan(c, &a, &pl, apps, p_max, by))
 		goto out;
 	if (a.hot_opt == O_HOT_PEDAL) {
-		if (line_pressure(c, "--hot-pedal-force", a.hot_value, &hot_p))
+		if (bc_cli_pedal_pressure(c, "thermal --hot-pedal-force", "--hot-pedal-force", a.hot_value, &hot_p))
 			goto out;
 	} else if (a.hot_opt == O_HOT_P) {
 		hot_p = a.hot_value;

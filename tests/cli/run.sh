@@ -1309,6 +1309,8 @@ retarder --speed 30km/h --force 10kN
 diagram
 diagram --kind adhesion
 diagram --kind efficiency
+thermal --speed 100km/h --decel 0.5g
+thermal --speed 60km/h --decel 0.3g --stops 3 --interval 30 --hot-stop 60km/h
 EOFEQ
 done
 # the mining truck's simulated stop (per-axle inertia, tyres and tyre model on
