@@ -4,13 +4,16 @@
 #include "cli.h"
 #include "mc.h"
 
-enum { O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU, O_SPEED, O_GEAR };
+enum {
+	O_PMAX = 1, O_PSTEP, O_VS_MU, O_MUMAX, O_MUSTEP, O_WET, O_RISK, O_DEMAND, O_ROADMU, O_SPEED, O_GEAR, O_APM, O_MPY
+};
 
 static const struct bc_optdef eff_opts[] = {
 	{ "pressure-max", 1, O_PMAX }, { "pressure-step", 1, O_PSTEP }, { "vs-mu", 0, O_VS_MU },
 	{ "mu-max", 1, O_MUMAX },      { "mu-step", 1, O_MUSTEP },      { "wet-road", 0, O_WET },
 	{ "lockup-risk", 0, O_RISK },  { "demand", 1, O_DEMAND },       { "road-mu", 1, O_ROADMU },
 	{ "speed", 1, O_SPEED },       { "gear", 1, O_GEAR },
+	{ "applications-per-mile", 1, O_APM }, { "miles-per-year", 1, O_MPY },
 	BC_MC_OPTDEFS,
 };
 
@@ -35,6 +38,7 @@ struct eff_args {
 	int gear;             /* --gear N with --vs-mu (SPEC 4.17) */
 	struct bc_vehicle vg; /* the vehicle with that gear engaged at the speed */
 	const char *demand, *road_mu;
+	double per_mile, miles_per_year; /* Gillespie Fig 3.16's use (SPEC 4.18) */
 };
 
 static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
@@ -53,6 +57,8 @@ static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	case O_MUSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_step);
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
 	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
+	case O_APM: return bc_cli_num(c, opt, arg, 1e-9, 1e9, &a->per_mile);
+	case O_MPY: return bc_cli_num(c, opt, arg, 1e-9, 1e9, &a->miles_per_year);
 	default: return 0;
 	}
 }
@@ -549,6 +555,43 @@ static int file_spec_error(struct bc_cli *c, const char *key, const struct bc_po
 	return BC_EXIT_USAGE;
 }
 
+/* "one in 3.5 weeks": the mean interval between lockups, in days, weeks or
+ * years (365.25 days a year). */
+static void interval_text(char *buf, size_t len, double per_year)
+{
+	double years = 1 / per_year;
+
+	if (!(per_year > 0))
+		snprintf(buf, len, "never");
+	else if (years * 365.25 < 14)
+		snprintf(buf, len, "one in %.1f days", years * 365.25);
+	else if (years < 1)
+		snprintf(buf, len, "one in %.1f weeks", years * 365.25 / 7);
+	else
+		snprintf(buf, len, "one in %.1f years", years);
+}
+
+/* Lockups a year (Gillespie ch. 3, Fig 3.16; SPEC 4.18): the probability per
+ * application times applications per mile times miles a year. */
+static void lockups_per_year(struct bc_cli *c, const struct eff_args *a, double p_any, double p_rear)
+{
+	struct bc_doc *d = &c->doc;
+	double n = a->per_mile * a->miles_per_year;
+	char buf[64];
+
+	bc_out_num(d, &d->root, "applications_per_mile", "Brake applications per mile", BC_Q_NONE, 4, a->per_mile);
+	bc_out_num(d, &d->root, "miles_per_year", "Miles a year", BC_Q_NONE, 0, a->miles_per_year);
+	bc_out_num(d, &d->root, "applications_per_year", "Brake applications a year", BC_Q_NONE, 0, n);
+	bc_out_num(d, &d->root, "lockups_per_year", "Lockups a year, any wheel", BC_Q_NONE, 2, p_any * n);
+	interval_text(buf, sizeof buf, p_any * n);
+	bc_out_str(d, &d->root, "lockup_interval", "Lockups, any wheel", buf);
+	bc_out_table_only(&d->root);
+	bc_out_num(d, &d->root, "rear_first_lockups_per_year", "Lockups a year, rear first", BC_Q_NONE, 2, p_rear * n);
+	interval_text(buf, sizeof buf, p_rear * n);
+	bc_out_str(d, &d->root, "rear_first_lockup_interval", "Lockups, rear first", buf);
+	bc_out_table_only(&d->root);
+}
+
 static int lockup_risk(struct bc_cli *c, struct eff_args *a)
 {
 	struct eff_mc m;
@@ -600,6 +643,7 @@ static int lockup_risk(struct bc_cli *c, struct eff_args *a)
 		   r.mean[0]);
 	bc_out_num(d, &d->root, "p_any_lock_per_application", "P(any wheel locks) per application", BC_Q_NONE, 6,
 		   r.mean[1]);
+	lockups_per_year(c, a, r.mean[1], r.mean[0]);
 	return BC_EXIT_OK;
 }
 
@@ -612,13 +656,16 @@ int cmd_efficiency(struct bc_cli *c, int argc, char **argv)
 	memset(&a, 0, sizeof a);
 	a.mu_max = 1.0;
 	a.mu_step = 0.1;
+	a.per_mile = 1.5;          /* Gillespie Fig 3.16 */
+	a.miles_per_year = 10000;
 	bc_cli_mc_init(&a.mc);
 	if (bc_cli_parse(c, argc, argv, bc_efficiency_optset.defs, bc_efficiency_optset.n, eff_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	if (BC_SEEN(&a, O_WET) && bc_cli_wet_road(c, "efficiency --wet-road"))
 		return BC_EXIT_USAGE;
-	if ((BC_SEEN(&a, O_DEMAND) || BC_SEEN(&a, O_ROADMU)) && !BC_SEEN(&a, O_RISK)) {
-		bc_err_set(&c->e, "--demand and --road-mu go with --lockup-risk");
+	if ((BC_SEEN(&a, O_DEMAND) || BC_SEEN(&a, O_ROADMU) || BC_SEEN(&a, O_APM) || BC_SEEN(&a, O_MPY)) &&
+	    !BC_SEEN(&a, O_RISK)) {
+		bc_err_set(&c->e, "--demand, --road-mu, --applications-per-mile and --miles-per-year go with --lockup-risk");
 		return BC_EXIT_USAGE;
 	}
 	if (BC_SEEN(&a, O_RISK) && (BC_SEEN(&a, O_VS_MU) || BC_SEEN(&a, O_PMAX) || BC_SEEN(&a, O_PSTEP) ||

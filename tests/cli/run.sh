@@ -2283,5 +2283,25 @@ jstr "r13-n1 on M1 n/a" "$T/c14.json" applicable false
 bc check vehicles/gillespie-car.yaml --standard ece-r13h --set category=M1 -f json >"$T/c15.json" # exit 1: it fails R13-H
 jstr "r13h on M1 applies" "$T/c15.json" applicable true
 bc diagram vehicles/gillespie-car.yaml --kind adhesion --set category=N1 >"$T/dn.svg" && grep -q 'N1 corridor' "$T/dn.svg" && ok || bad "diagram category from the file"
+# ---- SPEC 4.18: lockups a year (Gillespie Fig 3.16) ----
+# the car without tolerances, roads uniform 0.2-0.9, 100,000 samples from the
+# default generator start: p_any_lock 0.01557 x 1.5 x 10,000 = 233.6 a year
+run_json "lockups a year" "$T/ly.json" efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9
+jcheck "p any lock" "$T/ly.json" p_any_lock_per_application 0.01557 1e-12
+jcheck "applications a year" "$T/ly.json" applications_per_year 15000 0
+jcheck "lockups a year" "$T/ly.json" lockups_per_year 233.55 1e-9
+jcheck "rear-first lockups a year" "$T/ly.json" rear_first_lockups_per_year \
+	"$(awk -v p="$($JGET "$T/ly.json" p_rear_first_per_application)" 'BEGIN { printf "%.12g", p * 15000 }')" 1e-9
+# 15 lockups a year (p = 0.001 on Fig 3.16's use) is one in 3.5 weeks
+bc efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
+	--applications-per-mile "$(awk 'BEGIN { printf "%.17g", 15 / (0.01557 * 10000) }')" >"$T/ly.txt" 2>&1
+grep -q 'Lockups a year, any wheel *15.00$' "$T/ly.txt" && grep -q 'one in 3.5 weeks' "$T/ly.txt" && ok ||
+	bad "15 lockups a year: $(grep -i lockups "$T/ly.txt")"
+run_json "miles a year" "$T/ly2.json" efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
+	--miles-per-year 20000 --applications-per-mile 3
+jcheck "miles a year" "$T/ly2.json" lockups_per_year 934.2 1e-9
+expect_usage "applications per mile 0" "--applications-per-mile" efficiency $GC --lockup-risk --monte-carlo 100 \
+	--road-mu 0.5 --applications-per-mile 0
+expect_usage "miles a year without risk" "go with --lockup-risk" efficiency $GC --miles-per-year 5000
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
