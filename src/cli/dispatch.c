@@ -33,7 +33,8 @@ static const struct bc_cmd commands[] = {
 	  "brakecalc efficiency VEHICLE.yaml --vs-mu --monte-carlo N [--seed S] [-j|--jobs N]\n"
 	  "       [--no-percentiles] [--tolerance PATH=sigma:X|range:X]...\n"
 	  "brakecalc efficiency VEHICLE.yaml --lockup-risk --monte-carlo N --road-mu MU|uniform:LO,HI|normal:M,S\n"
-	  "       [--demand Z1:P1,Z2:P2|lognormal:MEDIAN,SIGMA] [--seed S] [-j N] [--tolerance ...]\n",
+	  "       [--demand Z1:P1,Z2:P2|lognormal:MEDIAN,SIGMA] [--seed S] [-j N] [--tolerance ...]\n"
+	  "       [--applications-per-mile N] [--miles-per-year N]\n",
 	  &bc_efficiency_optset },
 	{ "proportion", cmd_proportion, "proportioning valve against performance triangles, fitted with NLopt",
 	  "brakecalc proportion VEHICLE.yaml [--knee P --slope S | --straight] [--requirements NAME|FILE]\n"
