@@ -108,24 +108,19 @@ struct bc_curve {
 	const struct bc_vehicle *v;
 	int naxles;
 	int n;                          /* breaks, p[0] = 0; p[n] is the probe */
-	double k[BC_MAX_AXLES];         /* n G / r of each axle */
-	double scale[BC_MAX_AXLES];     /* its circuit's pressure per application pressure */
-	double pushout[BC_MAX_AXLES];
-	bool valved[BC_MAX_AXLES];
+	/* each axle's force law, copied so that the hot loops read this block
+	 * alone: n G / r, its circuit's pressure per application pressure, the
+	 * valve's knee where the valve acts on it (else inf), its push-out and
+	 * the engaged driveline's force on it (v->drive_n) */
+	double k[BC_MAX_AXLES], scale[BC_MAX_AXLES], knee_pa[BC_MAX_AXLES];
+	double pushout[BC_MAX_AXLES], drive[BC_MAX_AXLES];
+	double slope;                   /* the valve's */
 	double p[BC_CURVE_MAX];
 	double f[BC_MAX_AXLES][BC_CURVE_MAX]; /* each axle's force at the breaks */
 	double x[BC_CURVE_MAX];         /* the total force there */
-	double g[BC_NSUPPORTS][BC_CURVE_MAX]; /* each support's */
+	double g[BC_NSUPPORTS][BC_CURVE_MAX]; /* each support's; filled unless every axle is lone, no transfer */
 	bool transfer;                  /* some group has in-group load transfer */
-	bool lone[BC_MAX_AXLES];        /* share 1, c 0: the axle is its support */
-	bool all_lone;                  /* every axle lone: g is not filled */
-	unsigned char support[BC_MAX_AXLES];
-	/* copies of what the loops read, so that they read this block alone */
-	double share[BC_MAX_AXLES], transfer_c[BC_MAX_AXLES];
-	double support_k_m[BC_NSUPPORTS], wheelbase_m;
-	double knee_pa, slope;          /* the valve's, where present */
-	bool valve;
-	double drive[BC_MAX_AXLES];     /* the engaged driveline's force on each axle (v->drive_n) */
+	unsigned lone;                  /* bit j: axle j has share 1, c 0 (its own support) */
 };
 void bc_curve_init(const struct bc_vehicle *v, struct bc_curve *c);
 /* Axle forces at application pressure pa: bit for bit bc_axle_forces. */

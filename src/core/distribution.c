@@ -56,26 +56,16 @@ enum bc_status bc_axle_loads(const struct bc_vehicle *v, const struct bc_load *l
 	return bc_axle_loads_at(v, ld, force_n, x / bc_load_weight(ld), axle_n, support_n);
 }
 
-enum bc_status bc_axle_loads_at(const struct bc_vehicle *v, const struct bc_load *ld, const double *force_n, double z,
-				double *axle_n, double *support_n)
+/* bc_axle_loads_at of a single vehicle on naxles axles (a constant where
+ * inlined), from its weight w and the supports' forces g. */
+static inline __attribute__((always_inline)) enum bc_status axle_loads_n(const struct bc_vehicle *v,
+									   const struct bc_load *ld, double z, double w,
+									   const double g[2], double *axle_n, double sup[2],
+									   int naxles)
 {
-	double w = bc_load_weight(ld), g[2] = { 0, 0 }, mc, t, sup[2];
+	double mc, t;
 	int j;
 
-	if (bc_is_combination(v)) {
-		/* SPEC 4.15: the first support is the lead unit's; the second
-		 * carries the rest of the combination's weight */
-		double us[2 * BC_MAX_UNITS];
-		enum bc_status st = bc_combination_loads(v, ld, force_n, z, axle_n, us, NULL);
-
-		if (support_n) {
-			support_n[0] = us[0];
-			support_n[1] = w - us[0];
-		}
-		return st;
-	}
-	for (j = 0; j < v->naxles; j++)
-		g[v->axle[j].support] += force_n[j];
 	/* Gillespie (3-21, 3-22) plus the in-group terms of the whole vehicle's
 	 * moment balance (SPEC 4.14) */
 	mc = g[0] * v->support_k_m[0] + g[1] * v->support_k_m[1];
@@ -84,17 +74,50 @@ enum bc_status bc_axle_loads_at(const struct bc_vehicle *v, const struct bc_load
 		t += mc / v->wheelbase_m; /* (x + 0 is x: two lone axles skip it) */
 	sup[0] = ld->static_n[0] + t;
 	sup[1] = ld->static_n[1] - t;
-	share_loads(v, sup, g, axle_n);
+	/* share_loads */
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++) {
+		const struct bc_axle *a = &v->axle[j];
+
+		axle_n[j] = a->share * sup[a->support] + a->transfer_c * g[a->support];
+	}
+	if (!(fabs(mc) > 0) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0))
+		return BC_ELIFTOFF;
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++)
+		if (fabs(v->axle[j].transfer_c) > 0 && !(axle_n[j] > 0))
+			return BC_ELIFTOFF; /* an axle of a group lifts off */
+	return BC_OK;
+}
+
+enum bc_status bc_axle_loads_at(const struct bc_vehicle *v, const struct bc_load *ld, const double *force_n, double z,
+				double *axle_n, double *support_n)
+{
+	double w = bc_load_weight(ld), g[2] = { 0, 0 }, sup[2];
+	enum bc_status st;
+	int j;
+
+	if (bc_is_combination(v)) {
+		/* SPEC 4.15: the first support is the lead unit's; the second
+		 * carries the rest of the combination's weight */
+		double us[2 * BC_MAX_UNITS];
+
+		st = bc_combination_loads(v, ld, force_n, z, axle_n, us, NULL);
+		if (support_n) {
+			support_n[0] = us[0];
+			support_n[1] = w - us[0];
+		}
+		return st;
+	}
+	for (j = 0; j < v->naxles; j++)
+		g[v->axle[j].support] += force_n[j];
+	st = v->naxles == 2 ? axle_loads_n(v, ld, z, w, g, axle_n, sup, 2)
+			    : axle_loads_n(v, ld, z, w, g, axle_n, sup, v->naxles);
 	if (support_n) {
 		support_n[0] = sup[0];
 		support_n[1] = sup[1];
 	}
-	if (!(fabs(mc) > 0) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0))
-		return BC_ELIFTOFF;
-	for (j = 0; j < v->naxles; j++)
-		if (fabs(v->axle[j].transfer_c) > 0 && !(axle_n[j] > 0))
-			return BC_ELIFTOFF; /* an axle of a group lifts off */
-	return BC_OK;
+	return st;
 }
 
 enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld, double z, struct bc_ideal_point *out)
@@ -262,121 +285,105 @@ enum bc_status bc_lockup_lines(const struct bc_vehicle *v, const struct bc_load 
 	return BC_OK;
 }
 
-/* The first axle of support s. */
-static int support_first_axle(const struct bc_vehicle *v, int s)
+/* bc_efficiency_at_pressure on naxles axles, comb: v is a combination
+ * (constants where inlined). */
+static inline __attribute__((always_inline)) enum bc_status efficiency_at_pressure_n(const struct bc_vehicle *v,
+										       const struct bc_load *ld,
+										       double pa,
+										       struct bc_pressure_point *out,
+										       int naxles, bool comb)
 {
-	int j;
-
-	for (j = 0; j < v->naxles; j++)
-		if (bc_axle_side(v, j) == s)
-			return j;
-	return 0;
-}
-
-enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
-					 double pa, struct bc_pressure_point *out)
-{
-	double sup[2], g[2] = { 0, 0 }, x = 0, fworst = 0;
+	double w = bc_load_weight(ld), sup[2], g[2] = { 0, 0 }, x = 0, fworst = 0;
+	int first[2] = { -1, -1 }, j;
 	enum bc_status st;
-	int j;
 
-	for (j = 0; j < v->naxles; j++) {
-		out->pressure_pa[j] = bc_axle_pressure(v, j, pa);
-		out->force_n[j] = bc_axle_force(&v->axle[j], out->pressure_pa[j]);
-		g[bc_axle_side(v, j)] += out->force_n[j];
-		x += out->force_n[j];
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++) {
+		int s = comb ? bc_axle_side(v, j) : v->axle[j].support; /* a single vehicle's sides: its supports */
+		double p = bc_axle_pressure(v, j, pa), f = bc_axle_force(&v->axle[j], p);
+
+		out->pressure_pa[j] = p;
+		out->force_n[j] = f;
+		g[s] += f;
+		x += f;
+		if (first[s] < 0)
+			first[s] = j; /* the support's first axle */
 	}
-	out->pressure_front_pa = out->pressure_pa[support_first_axle(v, 0)];
-	out->pressure_rear_pa = out->pressure_pa[support_first_axle(v, 1)];
+	out->pressure_front_pa = out->pressure_pa[first[0] < 0 ? 0 : first[0]];
+	out->pressure_rear_pa = out->pressure_pa[first[1] < 0 ? 0 : first[1]];
 	out->force_front_n = g[0];
 	out->force_rear_n = g[1];
-	out->z = x / bc_load_weight(ld);
-	out->utilisation = fabs(ld->lift_n) > 0 ? x / (bc_load_weight(ld) + ld->lift_n) : out->z;
-	st = bc_axle_loads_at(v, ld, out->force_n, out->z, out->load_n, sup); /* bc_axle_loads' z */
+	out->z = x / w;
+	out->utilisation = fabs(ld->lift_n) > 0 ? x / (w + ld->lift_n) : out->z;
+	/* bc_axle_loads' z; a single vehicle's g is its supports' forces */
+	st = comb ? bc_axle_loads_at(v, ld, out->force_n, out->z, out->load_n, sup)
+		  : axle_loads_n(v, ld, out->z, w, g, out->load_n, sup, naxles);
 	out->load_front_n = sup[0];
 	out->load_rear_n = sup[1];
 	if (st != BC_OK) {
 		out->mu_front = out->mu_rear = out->efficiency = BC_NAN;
-		for (j = 0; j < v->naxles; j++)
+#pragma GCC unroll 8
+		for (j = 0; j < naxles; j++)
 			out->coefficient[j] = BC_NAN;
 		return st;
 	}
 	out->mu_front = g[0] / sup[0];
 	out->mu_rear = g[1] / sup[1];
-	for (j = 0; j < v->naxles; j++) {
-		out->coefficient[j] = out->force_n[j] / out->load_n[j];
-		fworst = j == 0 ? out->coefficient[j] : fmax(fworst, out->coefficient[j]);
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++) {
+		double c = out->force_n[j] / out->load_n[j];
+
+		out->coefficient[j] = c;
+		/* fmax(fworst, c): a NaN loses to a number (the sign of a zero
+		 * does not matter below) */
+		if (j == 0 || c > fworst || isnan(fworst))
+			fworst = c;
 	}
 	out->efficiency = fworst > 0 ? out->utilisation / fworst : BC_NAN;
 	return BC_OK;
+}
+
+enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
+					 double pa, struct bc_pressure_point *out)
+{
+	if (bc_is_combination(v))
+		return efficiency_at_pressure_n(v, ld, pa, out, v->naxles, true);
+	if (v->naxles == 2)
+		return efficiency_at_pressure_n(v, ld, pa, out, 2, false);
+	return efficiency_at_pressure_n(v, ld, pa, out, v->naxles, false);
 }
 
 /* ---- exact lock pressures along the piecewise-linear installed curve ---- */
 
 /* Insert x > 0 (finite) into the sorted breaks bp[0..n), once (a second
  * equal break would make a segment of zero length, which never holds a
- * root); returns the new n. */
+ * root); returns the new n. The breaks are distinct, so an equal one can
+ * only sit just below where x goes. */
 static inline int add_break(double *bp, int n, double x)
 {
-	int j;
+	int i, j = n;
 
 	if (!(x > 0) || !isfinite(x))
 		return n;
-	for (j = 0; j < n; j++)
-		if (bp[j] >= x && bp[j] <= x)
-			return n;
-	for (j = n; j > 0 && bp[j - 1] > x; j--)
-		bp[j] = bp[j - 1];
+	while (j > 0 && bp[j - 1] > x)
+		j--;
+	if (j > 0 && bp[j - 1] >= x)
+		return n; /* bp[j - 1] is x */
+	for (i = n; i > j; i--)
+		bp[i] = bp[i - 1];
 	bp[j] = x;
 	return n + 1;
-}
-
-/* Application pressures where the installed curve bends: every axle's
- * push-out (through its circuit and valve), the valve's knee. Reads the
- * curve's per-axle constants. */
-static int curve_breaks(const struct bc_curve *c, double bp[BC_CURVE_MAX])
-{
-	const struct bc_valve *vl = &c->v->valve;
-	double knee = BC_NAN;
-	int n = 0, j;
-
-	bp[n++] = 0.0;
-	for (j = 0; j < c->naxles; j++) {
-		double po = c->pushout[j], pc;
-
-		if (!(po > 0))
-			continue; /* no push-out: no bend */
-		if (!c->valved[j] || !vl->present || po <= vl->knee_pa)
-			pc = po;
-		else if (vl->slope > 0)
-			pc = vl->knee_pa + (po - vl->knee_pa) / vl->slope;
-		else
-			continue; /* a flat valve never reaches it */
-		/* the push-out acts on the (wet-road scaled) circuit pressure;
-		 * x / 1 is x, so an unscaled circuit skips the division */
-		n = add_break(bp, n, c->scale[j] < 1 || c->scale[j] > 1 ? pc / c->scale[j] : pc);
-	}
-	if (vl->present)
-		for (j = 0; j < c->naxles; j++) {
-			double x = c->scale[j] < 1 || c->scale[j] > 1 ? vl->knee_pa / c->scale[j] : vl->knee_pa;
-
-			if (c->valved[j] && !(x >= knee && x <= knee)) {
-				n = add_break(bp, n, x);
-				knee = x;
-			}
-		}
-	return n;
 }
 
 /* Axle j's force at application pressure pa: bc_axle_force with its n G / r
  * kept, the same arithmetic without its division. bc_axle_pressure: the
  * circuit's scale (1 exactly, the wet-road valve's or a balance bar's k),
- * then the valve where it acts (bc_valve_pressure), less the push-out. */
+ * then the valve where it acts (bc_valve_pressure; knee_pa is inf where it
+ * does not), less the push-out. */
 static inline double curve_axle_force(const struct bc_curve *c, int j, double pa)
 {
-	double pc = c->scale[j] * pa;
-	double p = (c->valved[j] && c->valve && pc > c->knee_pa ? c->knee_pa + c->slope * (pc - c->knee_pa) : pc) -
-		   c->pushout[j];
+	double pc = c->scale[j] * pa, kn = c->knee_pa[j];
+	double p = (pc > kn ? kn + c->slope * (pc - kn) : pc) - c->pushout[j];
 
 	return (p > 0 ? c->k[j] * p : 0.0) + c->drive[j]; /* + the driveline's (0.0 exactly without one) */
 }
@@ -388,6 +395,7 @@ static inline __attribute__((always_inline)) double curve_forces_n(const struct 
 	double x = 0;
 	int j;
 
+#pragma GCC unroll 8
 	for (j = 0; j < naxles; j++) {
 		f[j * stride] = curve_axle_force(c, j, pa);
 		x += f[j * stride];
@@ -402,54 +410,96 @@ static inline double curve_forces(const struct bc_curve *c, double pa, double *f
 	return c->naxles == 2 ? curve_forces_n(c, pa, f, 2, 1) : curve_forces_n(c, pa, f, c->naxles, 1);
 }
 
-void bc_curve_init(const struct bc_vehicle *v, struct bc_curve *c)
+/* An axle that is its support: share 1, no in-group transfer (c neither
+ * above nor below 0: !(fabs(c) > 0)). */
+static inline bool axle_lone(const struct bc_axle *ax)
 {
-	int k, j;
+	return ax->share >= 1 && !(ax->transfer_c > 0) && !(ax->transfer_c < 0);
+}
+
+/* bc_curve_init on naxles axles (a constant where inlined). The breaks:
+ * every axle's push-out (through its circuit and valve) and the valve's
+ * knee (on each valved axle's circuit), a sorted set. */
+static inline __attribute__((always_inline)) void curve_init_n(const struct bc_vehicle *v, struct bc_curve *c,
+								 int naxles)
+{
+	const struct bc_valve *vl = &v->valve;
+	double knee = BC_NAN;
+	unsigned lone = 0;
+	int n = 1, k, j;
 
 	c->v = v;
-	c->naxles = v->naxles;
-	c->all_lone = true;
-	for (j = 0; j < v->naxles; j++) {
+	c->naxles = naxles;
+	c->slope = vl->slope;
+	c->p[0] = 0.0;
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++) {
 		const struct bc_axle *ax = &v->axle[j];
+		double s = bc_circuit_pressure(v, ax->circuit, 1.0), po = ax->pushout_pa, pc;
+		bool valved = ax->valved && vl->present;
 
 		c->k[j] = bc_axle_force_per_pa(ax);
-		c->scale[j] = bc_circuit_pressure(v, ax->circuit, 1.0);
-		c->valved[j] = ax->valved;
-		c->pushout[j] = ax->pushout_pa;
-		c->lone[j] = ax->share >= 1 && !(fabs(ax->transfer_c) > 0);
-		c->support[j] = (unsigned char)ax->support;
-		c->share[j] = ax->share;
-		c->transfer_c[j] = ax->transfer_c;
+		c->scale[j] = s;
+		c->knee_pa[j] = valved ? vl->knee_pa : BC_INF;
+		c->pushout[j] = po;
 		c->drive[j] = v->drive_n[j];
-		c->all_lone &= c->lone[j];
-	}
-	c->support_k_m[0] = v->support_k_m[0];
-	c->support_k_m[1] = v->support_k_m[1];
-	c->wheelbase_m = v->wheelbase_m;
-	c->valve = v->valve.present;
-	c->knee_pa = v->valve.knee_pa;
-	c->slope = v->valve.slope;
-	c->n = curve_breaks(c, c->p);
-	/* the last ray is probed one step beyond the last break */
-	c->p[c->n] = c->p[c->n - 1] + (c->p[c->n - 1] > 1e6 ? c->p[c->n - 1] : 1e6); /* fmax: both finite */
-	c->transfer = fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0;
-	for (k = 0; k <= c->n; k++) /* each axle's force at the break, straight into its row */
-		c->x[k] = c->naxles == 2 ? curve_forces_n(c, c->p[k], &c->f[0][k], 2, BC_CURVE_MAX)
-					 : curve_forces_n(c, c->p[k], &c->f[0][k], c->naxles, BC_CURVE_MAX);
-	if (c->all_lone && !c->transfer)
-		return; /* the supports' forces are the axles': nothing needs them */
-	for (k = 0; k <= c->n; k++) {
-		double g0 = 0, g1 = 0;
+		lone |= (unsigned)axle_lone(ax) << j;
+		if (valved) {
+			/* the knee on this circuit (x / 1 is x, so an unscaled
+			 * circuit skips the division) */
+			double x = s < 1 || s > 1 ? vl->knee_pa / s : vl->knee_pa;
 
-		for (j = 0; j < v->naxles; j++) {
-			if (c->support[j])
-				g1 += c->f[j][k];
-			else
-				g0 += c->f[j][k];
+			if (!(x >= knee && x <= knee)) {
+				n = add_break(c->p, n, x);
+				knee = x;
+			}
 		}
-		c->g[0][k] = g0;
-		c->g[1][k] = g1;
+		if (!(po > 0))
+			continue; /* no push-out: no bend */
+		if (!valved || po <= vl->knee_pa)
+			pc = po;
+		else if (vl->slope > 0)
+			pc = vl->knee_pa + (po - vl->knee_pa) / vl->slope;
+		else
+			continue; /* a flat valve never reaches it */
+		/* the push-out acts on the (wet-road scaled) circuit pressure */
+		n = add_break(c->p, n, s < 1 || s > 1 ? pc / s : pc);
 	}
+	c->n = n;
+	c->lone = lone;
+	/* the last ray is probed one step beyond the last break */
+	c->p[n] = c->p[n - 1] + (c->p[n - 1] > 1e6 ? c->p[n - 1] : 1e6); /* fmax: both finite */
+	c->transfer = fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0;
+	if (lone == (1u << naxles) - 1 && !c->transfer) {
+		/* the supports' forces are the axles': nothing needs them */
+		for (k = 0; k <= n; k++) /* each axle's force at the break, straight into its row */
+			c->x[k] = curve_forces_n(c, c->p[k], &c->f[0][k], naxles, BC_CURVE_MAX);
+		return;
+	}
+	for (k = 0; k <= n; k++) {
+		/* curve_forces_n, each support's total beside the whole */
+		double x = 0, g[2] = { 0, 0 };
+
+#pragma GCC unroll 8
+		for (j = 0; j < naxles; j++) {
+			double f = curve_axle_force(c, j, c->p[k]);
+
+			c->f[j][k] = f;
+			x += f;
+			g[v->axle[j].support] += f;
+		}
+		c->x[k] = x;
+		c->g[0][k] = g[0];
+		c->g[1][k] = g[1];
+	}
+}
+
+void bc_curve_init(const struct bc_vehicle *v, struct bc_curve *c)
+{
+	if (v->naxles == 2)
+		curve_init_n(v, c, 2);
+	else
+		curve_init_n(v, c, v->naxles);
 }
 
 void bc_curve_forces(const struct bc_curve *c, double pa, double *force_n)
@@ -470,11 +520,10 @@ static inline enum bc_status pl_root(const struct bc_curve *cv, const double *y,
 		return BC_OK;
 	}
 	for (k = 0; k < n; k++) {
-		double p0 = cv->p[k], p1 = cv->p[k + 1];
 		double gb = y[k + 1] - mu * A[k + 1];
 
 		if (gb >= 0 || (k + 1 == n && gb > ga)) {
-			double x = p0 + (p1 - p0) * (-ga) / (gb - ga);
+			double p0 = cv->p[k], x = p0 + (cv->p[k + 1] - p0) * (-ga) / (gb - ga);
 
 			if (!isfinite(x))
 				return BC_ENOROOT;
@@ -495,33 +544,60 @@ struct curve_load {
 	double inv_w, z_lift;
 	bool sens;        /* the friction falls with load (SPEC 4.17) */
 	bool lifted;      /* a load at a speed with downforce (SPEC 4.17) */
-	double w_over_n;  /* W / (W + F_L): the efficiency is X / (mu (W + F_L)) */
+	double w_over_n;  /* W / (W + F_L): the efficiency is X / (mu (W + F_L)); read only when lifted */
 	double A[BC_MAX_AXLES][BC_CURVE_MAX];
 };
 
-/* The support loads move by t at break k: (h/L) X, plus M_c / L with
+/* The support loads move by t at each break: (h/L) X, plus M_c / L with
  * in-group transfer. */
-static inline double support_shift(const struct bc_curve *cv, double hl, int k)
+static inline void support_shifts(const struct bc_curve *cv, const struct bc_load *ld, double *t)
 {
-	double t = hl * cv->x[k];
+	const struct bc_vehicle *v = cv->v;
+	double hl = ld->h_m / v->wheelbase_m, k0 = v->support_k_m[0], k1 = v->support_k_m[1], L = v->wheelbase_m;
+	int k = 0, n = cv->n;
 
-	if (cv->transfer)
-		t += (cv->g[0][k] * cv->support_k_m[0] + cv->g[1][k] * cv->support_k_m[1]) / cv->wheelbase_m;
-	return t;
+	if (!cv->transfer) {
+		do
+			t[k] = hl * cv->x[k];
+		while (++k <= n);
+		return;
+	}
+	do
+		t[k] = hl * cv->x[k] + (cv->g[0][k] * k0 + cv->g[1][k] * k1) / L;
+	while (++k <= n);
 }
 
-/* Axle j's dynamic load at every break: the A of its lock condition. */
-static inline void lock_row(const struct bc_curve *cv, const struct bc_load *ld, double hl, int j, double *A)
+/* Axle j's dynamic load at every break, from the support shifts t: the A
+ * of its lock condition. */
+static inline void lock_row(const struct bc_curve *cv, const struct bc_load *ld, const double *t, int j, double *A)
 {
-	double w = ld->static_n[cv->support[j]];
-	int k;
+	/* the axle's constants read once: the stores to A may alias them */
+	const struct bc_axle *ax = &cv->v->axle[j];
+	const double *g = cv->g[ax->support];
+	double w = ld->static_n[ax->support], share = ax->share, c = ax->transfer_c;
+	bool second = ax->support != 0;
+	int k = 0, n = cv->n;
 
-	k = 0;
-	do { /* n >= 1: p[0] = 0 and the probe */
-		double t = support_shift(cv, hl, k), ws = cv->support[j] ? w - t : w + t;
-
-		A[k] = cv->lone[j] ? ws : cv->share[j] * ws + cv->transfer_c[j] * cv->g[cv->support[j]][k];
-	} while (++k <= cv->n);
+	/* n >= 1: p[0] = 0 and the probe */
+	if (cv->lone & 1u << j) {
+		if (second)
+			do
+				A[k] = w - t[k];
+			while (++k <= n);
+		else
+			do
+				A[k] = w + t[k];
+			while (++k <= n);
+		return;
+	}
+	if (second)
+		do
+			A[k] = share * (w - t[k]) + c * g[k];
+		while (++k <= n);
+	else
+		do
+			A[k] = share * (w + t[k]) + c * g[k];
+		while (++k <= n);
 }
 
 /* A combination's axle loads at the breaks from the coupling balance (SPEC
@@ -565,48 +641,58 @@ static void combination_load_init(struct curve_load *cl, const struct bc_curve *
 	cl->z_lift = isfinite(p_lift) ? curve_forces(cv, p_lift, f) * cl->inv_w : BC_INF;
 }
 
-static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, const struct bc_load *ld)
+static inline __attribute__((always_inline)) void curve_load_init_n(struct curve_load *cl, const struct bc_curve *cv,
+								      const struct bc_load *ld, int naxles)
 {
 	const struct bc_vehicle *v = cv->v;
-	double hl = ld->h_m / v->wheelbase_m, w2 = ld->static_n[1];
+	double w = bc_load_weight(ld), t[BC_CURVE_MAX];
 	int k, j;
 
 	cl->cv = cv;
 	cl->ld = ld;
 	cl->sens = bc_friction_by_load(&v->friction);
-	cl->inv_w = 1 / bc_load_weight(ld);
+	cl->inv_w = 1 / w;
 	cl->lifted = fabs(ld->lift_n) > 0;
-	cl->w_over_n = bc_load_weight(ld) / (bc_load_weight(ld) + ld->lift_n);
+	cl->w_over_n = cl->lifted ? w / (w + ld->lift_n) : 1.0;
 	cl->z_lift = ld->a_m / ld->h_m;
 	if (bc_is_combination(v)) {
 		combination_load_init(cl, cv, ld);
 		return;
 	}
-	for (j = 0; j < cv->naxles; j++)
-		lock_row(cv, ld, hl, j, cl->A[j]);
+	support_shifts(cv, ld, t);
+#pragma GCC unroll 8
+	for (j = 0; j < naxles; j++)
+		lock_row(cv, ld, t, j, cl->A[j]);
 	if (cv->transfer) {
 		/* the second support lifts off where its load reaches 0 along the
 		 * curve (z = a/h without in-group transfer) */
-		double W2[BC_CURVE_MAX] = { 0 }, zero[BC_CURVE_MAX] = { 0 }, pl, f[BC_MAX_AXLES];
+		static const double zero[BC_CURVE_MAX] = { 0 };
+		double W2[BC_CURVE_MAX], pl, f[BC_MAX_AXLES], p_lift = BC_INF;
 
-		double p_lift = BC_INF;
-
-		for (k = 0; k <= cv->n; k++)
-			W2[k] = support_shift(cv, hl, k) - w2;
+		k = 0;
+		do /* n >= 1 */
+			W2[k] = t[k] - ld->static_n[1];
+		while (++k <= cv->n);
 		if (pl_root(cv, W2, zero, 1.0, &pl) == BC_OK)
 			p_lift = pl;
 		/* an axle of a group lifts off where its load reaches 0 (the
-		 * trailing axle of a braking bogie with a large C) */
-		for (j = 0; j < cv->naxles; j++) {
-			if (!(fabs(cv->transfer_c[j]) > 0))
-				continue;
-			for (k = 0; k <= cv->n; k++)
-				W2[k] = -cl->A[j][k];
-			if (pl_root(cv, W2, zero, 1.0, &pl) == BC_OK && pl < p_lift)
+		 * trailing axle of a braking bogie with a large C): 0 - A is -A
+		 * (but for the sign of a zero, which pl_root does not see) */
+#pragma GCC unroll 8
+		for (j = 0; j < naxles; j++)
+			if (fabs(v->axle[j].transfer_c) > 0 && pl_root(cv, zero, cl->A[j], 1.0, &pl) == BC_OK &&
+			    pl < p_lift)
 				p_lift = pl;
-		}
-		cl->z_lift = isfinite(p_lift) ? curve_forces(cv, p_lift, f) * cl->inv_w : BC_INF;
+		cl->z_lift = isfinite(p_lift) ? curve_forces_n(cv, p_lift, f, naxles, 1) * cl->inv_w : BC_INF;
 	}
+}
+
+static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, const struct bc_load *ld)
+{
+	if (cv->naxles == 2)
+		curve_load_init_n(cl, cv, ld, 2);
+	else
+		curve_load_init_n(cl, cv, ld, cv->naxles);
 }
 
 /* The smallest u in [0, umax] with c0 + c1 u + c2 u^2 >= 0, c0 < 0. */
@@ -721,11 +807,32 @@ static inline enum bc_status curve_lock(const struct curve_load *cl, int axle, d
 	return curve_lock_f(cl, axle, mu, pa, x, NULL);
 }
 
-enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc_load *ld, int axle,
-				      double mu, double *pa)
+/* curve_lock without a load sensitivity on naxles axles (a constant where
+ * inlined). */
+static inline __attribute__((always_inline)) enum bc_status curve_lock_n(const struct curve_load *cl, int axle,
+									   double mu, double *pa, double *x, int naxles)
+{
+	const struct bc_curve *cv = cl->cv;
+	double f[BC_MAX_AXLES];
+	enum bc_status st;
+
+	if (!(mu >= 0) || axle < 0 || axle >= naxles)
+		return BC_EINVAL;
+	st = pl_root(cv, cv->f[axle], cl->A[axle], mu, pa);
+	if (st != BC_OK)
+		return st;
+	*x = curve_forces_n(cv, *pa, f, naxles, 1);
+	if (mu > 0 && !(f[axle] > 0))
+		return BC_ENOROOT; /* no brake force: see curve_lock_f */
+	return BC_OK;
+}
+
+static inline __attribute__((always_inline)) enum bc_status curve_lock_pressure(const struct bc_curve *cv,
+										  const struct bc_load *ld, int axle,
+										  double mu, double *pa)
 {
 	/* curve_lock on the one axle's row; its force at the root alone */
-	double A[BC_CURVE_MAX];
+	double A[BC_CURVE_MAX], t[BC_CURVE_MAX];
 	enum bc_status st;
 
 	if (!(mu >= 0) || axle < 0 || axle >= cv->naxles)
@@ -737,7 +844,8 @@ enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc
 		curve_load_init(&cl, cv, ld);
 		return curve_lock(&cl, axle, mu, pa, &x);
 	}
-	lock_row(cv, ld, ld->h_m / cv->v->wheelbase_m, axle, A);
+	support_shifts(cv, ld, t);
+	lock_row(cv, ld, t, axle, A);
 	st = pl_root(cv, cv->f[axle], A, mu, pa);
 	if (st != BC_OK)
 		return st;
@@ -746,13 +854,23 @@ enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc
 	return BC_OK;
 }
 
+enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc_load *ld, int axle,
+				      double mu, double *pa)
+{
+	return curve_lock_pressure(cv, ld, axle, mu, pa);
+}
+
+/* The single-call forms build the curve inline, the two-axle one unrolled. */
 enum bc_status bc_lock_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
 				int axle, double mu, double *pa)
 {
 	struct bc_curve cv;
 
-	bc_curve_init(v, &cv);
-	return bc_curve_lock_pressure(&cv, ld, axle, mu, pa);
+	if (v->naxles == 2)
+		curve_init_n(v, &cv, 2);
+	else
+		curve_init_n(v, &cv, v->naxles);
+	return curve_lock_pressure(&cv, ld, axle, mu, pa);
 }
 
 enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n, double *pa)
@@ -769,14 +887,6 @@ enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n,
 	return pl_root(&cv, cv.x, A, 1.0, pa);
 }
 
-enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
-				   double mu, struct bc_mu_point *out)
-{
-	struct bc_curve cv;
-
-	bc_curve_init(v, &cv);
-	return bc_curve_efficiency_at_mu(&cv, ld, mu, out);
-}
 
 /* efficiency_at with a load sensitivity (SPEC 4.17): an axle's efficiency is
  * X at its own lock over X at the ideal point, where every axle is at its
@@ -834,24 +944,26 @@ static enum bc_status efficiency_at_sens(const struct curve_load *cl, double mu,
 	return BC_OK;
 }
 
-static enum bc_status efficiency_at(const struct curve_load *cl, double mu, struct bc_mu_point *out)
+/* efficiency_at at constant friction on naxles axles (a constant where
+ * inlined). */
+static inline __attribute__((always_inline)) enum bc_status efficiency_at_n(const struct curve_load *cl, double mu,
+									      struct bc_mu_point *out, int naxles)
 {
 	double z_lift = cl->z_lift;
 	bool beyond_liftoff = false;
 	double zlim = 0;
 	int i, lim = -1;
 
-	if (cl->sens)
-		return efficiency_at_sens(cl, mu, out);
 	out->mu = mu;
 	out->rear_liftoff = false;
 	out->falling_load = out->first_falling = false;
-	for (i = 0; i < cl->cv->naxles; i++) {
+#pragma GCC unroll 8
+	for (i = 0; i < naxles; i++) {
 		double pa, x, z;
 
 		out->lock_pressure_pa[i] = BC_NAN;
 		out->efficiency_axle[i] = BC_NAN;
-		if (curve_lock(cl, i, mu, &pa, &x) != BC_OK)
+		if (curve_lock_n(cl, i, mu, &pa, &x, naxles) != BC_OK)
 			continue;
 		z = x * cl->inv_w;
 		if (z >= z_lift) {
@@ -874,7 +986,7 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 			/* No axle locks before the rear lifts off at z = a/h:
 			 * that is the limit (the unloaded rear wheels). */
 			out->rear_liftoff = true;
-			out->limiting = cl->cv->naxles - 1;
+			out->limiting = naxles - 1;
 			out->efficiency = z_lift / mu;
 			out->z_max = out->efficiency * mu; /* as below: z_max is always efficiency x mu */
 			if (cl->lifted) {
@@ -891,6 +1003,15 @@ static enum bc_status efficiency_at(const struct curve_load *cl, double mu, stru
 	out->efficiency = out->efficiency_axle[lim];
 	out->z_max = cl->lifted ? zlim : out->efficiency * mu;
 	return BC_OK;
+}
+
+static enum bc_status efficiency_at(const struct curve_load *cl, double mu, struct bc_mu_point *out)
+{
+	if (cl->sens)
+		return efficiency_at_sens(cl, mu, out);
+	if (cl->cv->naxles == 2)
+		return efficiency_at_n(cl, mu, out, 2);
+	return efficiency_at_n(cl, mu, out, cl->cv->naxles);
 }
 
 int bc_support_first_lock(const struct bc_vehicle *v, const struct bc_mu_point *p, int s)
@@ -925,6 +1046,30 @@ enum bc_status bc_curve_efficiency_at_mu(const struct bc_curve *cv, const struct
 
 	curve_load_init(&cl, cv, ld);
 	return efficiency_at(&cl, mu, out);
+}
+
+/* bc_curve_init, curve_load_init and efficiency_at on naxles axles (a
+ * constant where inlined). */
+static inline __attribute__((always_inline)) enum bc_status efficiency_at_mu_n(const struct bc_vehicle *v,
+									         const struct bc_load *ld, double mu,
+									         struct bc_mu_point *out, int naxles)
+{
+	struct bc_curve cv;
+	struct curve_load cl;
+
+	curve_init_n(v, &cv, naxles);
+	curve_load_init_n(&cl, &cv, ld, naxles);
+	if (cl.sens)
+		return efficiency_at_sens(&cl, mu, out);
+	return efficiency_at_n(&cl, mu, out, naxles);
+}
+
+enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
+				   double mu, struct bc_mu_point *out)
+{
+	if (v->naxles == 2)
+		return efficiency_at_mu_n(v, ld, mu, out, 2);
+	return efficiency_at_mu_n(v, ld, mu, out, v->naxles);
 }
 
 void bc_curve_efficiency_sweep(const struct bc_curve *cv, const struct bc_load *ld, const double *mu, size_t n,
