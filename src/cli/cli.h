@@ -34,6 +34,9 @@ struct bc_cli {
 	bool vehicle_optional; /* the command may run without a VEHICLE operand */
 	bool raw_output;       /* the command wrote its own output (SVG), not c->doc */
 	bool warned;           /* a once-per-run warning was given (falling_load) */
+	const char *cmd_name;  /* the subcommand ("diagram", ...) */
+	const char *output;    /* -o FILE (SPEC 4.18): NULL or "-" for stdout */
+	bool fmt_given;        /* -f was given: it wins over -o's extension */
 };
 
 /* A subcommand option: long name, whether it takes a value, and an id. */
@@ -151,6 +154,11 @@ void bc_cli_lock_order(struct bc_cli *c, struct bc_onode *row, const double *loc
 int bc_cli_no_combination(struct bc_cli *c, const char *what);
 /* --wet-road: engage the file's wet-road valve; -1 with c->e when it has none. */
 int bc_cli_wet_road(struct bc_cli *c, const char *cmd);
+/* Write buf to path atomically (SPEC 4.18): a temporary file beside it with
+ * the mode a plain create gives, renamed over it; a device or pipe is
+ * written in place. NULL or "-" is c->out. 0, or -1 with c->e set and path
+ * as it was. */
+int bc_cli_write_file(struct bc_cli *c, const char *path, const char *buf, size_t len);
 /* Steps of a sweep: i*step for i = from..n with the last <= max (1e-9 slack). */
 long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
 /* The i-th value of a sweep of that step, i/(1/step) when 1/step is whole. */

@@ -1,13 +1,20 @@
+#include <errno.h>
+#include <fcntl.h>
 #include <getopt.h>
+#include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli.h"
 
-enum { G_FORMAT = 1000, G_UNITS, G_LOAD, G_SET, G_HELP, G_VERSION };
+enum { G_FORMAT = 1000, G_UNITS, G_LOAD, G_SET, G_HELP, G_VERSION, G_OUTPUT };
 
 static const struct bc_optdef global_opts[] = {
 	{ "format", 1, G_FORMAT }, { "units", 1, G_UNITS }, { "load", 1, G_LOAD },
 	{ "set", 1, G_SET },       { "help", 0, G_HELP },   { "version", 0, G_VERSION },
+	{ "output", 1, G_OUTPUT },
 };
 
 const struct bc_optset bc_global_optset = BC_OPTSET(global_opts);
@@ -28,7 +35,15 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 	struct bc_pos op = { NULL, 0, 0 };
 
 	switch (id) {
+	case G_OUTPUT:
+		if (!arg[0]) {
+			bc_err_set(&c->e, "-o: give a file name (or - for stdout)");
+			return -1;
+		}
+		c->output = arg;
+		return 0;
 	case G_FORMAT:
+		c->fmt_given = true;
 		op.origin = "--format";
 		if (strcmp(arg, "table") == 0)
 			c->fmt = BC_FMT_TABLE;
@@ -118,6 +133,117 @@ void bc_cli_valve_at_load(struct bc_cli *c)
 		v->valve.knee_pa = bc_valve_knee_at(v, c->load);
 }
 
+/* -o FILE's format from its extension unless -f is given (SPEC 4.18): .csv,
+ * .json, .txt or .table, .svg (diagram only); anything else a usage error. */
+static int output_format(struct bc_cli *c)
+{
+	static const struct {
+		const char *ext;
+		int fmt; /* -1: SVG */
+	} exts[] = { { ".csv", BC_FMT_CSV }, { ".json", BC_FMT_JSON }, { ".txt", BC_FMT_TABLE },
+		     { ".table", BC_FMT_TABLE }, { ".svg", -1 } };
+	const char *dot;
+	bool svg_cmd = c->cmd_name && strcmp(c->cmd_name, "diagram") == 0;
+	struct stat sb;
+	size_t i;
+
+	if (!c->output || strcmp(c->output, "-") == 0)
+		return 0;
+	if (stat(c->output, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+		bc_err_set(&c->e, "-o %.200s: is a folder", c->output);
+		return -1;
+	}
+	if (svg_cmd && lstat(c->output, &sb) == 0 && !S_ISREG(sb.st_mode))
+		return 0; /* a device, a pipe or a link (/dev/stdout) takes the SVG as it is */
+	dot = strrchr(c->output, '.');
+	if (dot && strchr(dot, '/'))
+		dot = NULL; /* a dot in a folder's name */
+	for (i = 0; dot && i < sizeof exts / sizeof exts[0]; i++)
+		if (strcasecmp(dot, exts[i].ext) == 0)
+			break;
+	if (svg_cmd) {
+		if (!dot || i == sizeof exts / sizeof exts[0] || exts[i].fmt != -1) {
+			bc_err_set(&c->e, "-o %.200s: diagram writes SVG: give a .svg file (or - for stdout)", c->output);
+			return -1;
+		}
+		return 0;
+	}
+	if (dot && i < sizeof exts / sizeof exts[0] && exts[i].fmt == -1) {
+		bc_err_set(&c->e, "-o %.200s: only diagram writes SVG; %s writes .csv, .json, .txt or .table", c->output,
+			   c->cmd_name ? c->cmd_name : "this subcommand");
+		return -1;
+	}
+	if (c->fmt_given)
+		return 0;
+	if (!dot || i == sizeof exts / sizeof exts[0]) {
+		bc_err_set(&c->e, "-o %.200s: name the format by the extension .csv, .json, .txt or .table (any case), "
+			   "or give -f", c->output);
+		return -1;
+	}
+	c->fmt = (enum bc_format)exts[i].fmt;
+	return 0;
+}
+
+int bc_cli_write_file(struct bc_cli *c, const char *path, const char *buf, size_t len)
+{
+	char tmp[4096];
+	struct stat sb;
+	mode_t um;
+	FILE *f;
+	int fd;
+
+	if (!path || strcmp(path, "-") == 0)
+		return fwrite(buf, 1, len, c->out) == len ? 0 : -1;
+	/* a device, a pipe or a symbolic link (/dev/stdout, a FIFO) is written
+	 * where it points, never replaced */
+	if (lstat(path, &sb) == 0 && (S_ISLNK(sb.st_mode) || !S_ISREG(sb.st_mode))) {
+		if (stat(path, &sb) != 0)
+			sb.st_mode = 0;
+		if (S_ISDIR(sb.st_mode) || !(f = fopen(path, "w"))) {
+			bc_err_set(&c->e, "-o %.200s: %s", path, S_ISDIR(sb.st_mode) ? "is a folder" : strerror(errno));
+			return -1;
+		}
+		if (fwrite(buf, 1, len, f) != len || fclose(f) != 0) {
+			bc_err_set(&c->e, "-o %.200s: writing failed", path);
+			return -1;
+		}
+		return 0;
+	}
+	if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp) {
+		bc_err_set(&c->e, "-o: file name too long");
+		return -1;
+	}
+	fd = mkstemp(tmp);
+	if (fd < 0 || !(f = fdopen(fd, "w"))) {
+		bc_err_set(&c->e, "-o %.200s: %s", path, strerror(errno));
+		if (fd >= 0) {
+			close(fd);
+			unlink(tmp);
+		}
+		return -1;
+	}
+	/* the mode a plain create gives: 0666 less the umask (mkstemp's is 0600) */
+	um = umask(0);
+	umask(um);
+	if (fchmod(fd, 0666 & ~um) != 0 || fwrite(buf, 1, len, f) != len || fflush(f) != 0 || ferror(f)) {
+		bc_err_set(&c->e, "-o %.200s: writing failed: %s", path, strerror(errno));
+		fclose(f);
+		unlink(tmp);
+		return -1;
+	}
+	if (fclose(f) != 0) {
+		bc_err_set(&c->e, "-o %.200s: writing failed: %s", path, strerror(errno));
+		unlink(tmp);
+		return -1;
+	}
+	if (rename(tmp, path) != 0) {
+		bc_err_set(&c->e, "-o %.200s: %s", path, strerror(errno));
+		unlink(tmp);
+		return -1;
+	}
+	return 0;
+}
+
 int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef *defs, size_t ndefs,
 		 bc_opt_fn on_opt, void *state, unsigned *seen)
 {
@@ -146,10 +272,10 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 		case 'f': ch = G_FORMAT; break;
 		case 'u': ch = G_UNITS; break;
 		case 'h': ch = G_HELP; break;
-		case 'o':
+		case 'o': ch = G_OUTPUT; break;
 		case 'j': {
-			/* -o is short for a command's --output, -j for --jobs */
-			const char *longname = ch == 'o' ? "output" : "jobs";
+			/* -j is short for a command's --jobs */
+			const char *longname = "jobs";
 
 			for (i = 0; i < ndefs && strcmp(defs[i].name, longname) != 0; i++)
 				;
@@ -177,13 +303,15 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 			return -1;
 		}
 		snprintf(opt, sizeof opt, "--%s", opt_name(lo, ch));
-		if (ch >= G_FORMAT && ch <= G_VERSION) {
+		if (ch >= G_FORMAT && ch <= G_OUTPUT) {
 			if ((ch != G_SET && once(c, &c->seen_global, ch - G_FORMAT, opt)) || global_opt(c, ch, optarg))
 				return -1;
 		} else if ((!(ch & BC_OPT_MULTI) && once(c, seen, ch, opt)) || on_opt(c, state, ch, opt, optarg)) {
 			return -1;
 		}
 	}
+	if (output_format(c))
+		return -1;
 	if (optind >= argc && c->vehicle_optional)
 		return 0;
 	if (optind >= argc) {

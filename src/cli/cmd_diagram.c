@@ -13,7 +13,7 @@
 enum { O_KIND = 1, O_OUTPUT, O_MU, O_REQS, O_CATEGORY, O_WET };
 
 static const struct bc_optdef diagram_opts[] = {
-	{ "kind", 1, O_KIND },         { "output", 1, O_OUTPUT },     { "mu", 1, O_MU },
+	{ "kind", 1, O_KIND },         { "mu", 1, O_MU },
 	{ "requirements", 1, O_REQS }, { "category", 1, O_CATEGORY }, { "wet-road", 0, O_WET },
 };
 
@@ -33,7 +33,7 @@ enum kind { K_FORCE, K_ADHESION, K_EFFICIENCY, K_COEFFICIENT };
 struct diagram_args {
 	unsigned seen;
 	enum kind kind;
-	const char *output, *reqs;
+	const char *reqs;
 	double mu[MAX_MU];
 	size_t nmu;
 	bool n1;
@@ -89,13 +89,6 @@ static int diagram_opt(struct bc_cli *c, void *state, int id, const char *opt, c
 			bc_err_set(&c->e, "--kind: expected force, adhesion, efficiency or coefficient, got '%.40s'", arg);
 			return -1;
 		}
-		return 0;
-	case O_OUTPUT:
-		if (!*arg) {
-			bc_err_set(&c->e, "%s: give a file name", opt);
-			return -1;
-		}
-		a->output = arg;
 		return 0;
 	case O_MU: return parse_mu_list(c, opt, arg, a);
 	case O_REQS: a->reqs = arg; return 0;
@@ -627,56 +620,6 @@ static int coefficient_diagram(struct bc_cli *c, const struct diagram_args *a, s
 	return 0;
 }
 
-/* ---- output: stdout, or a temporary file beside FILE renamed over it ---- */
-
-static int write_out(struct bc_cli *c, const char *path, const char *buf, size_t len)
-{
-	char tmp[4096];
-	FILE *f;
-	int fd;
-
-	struct stat sb;
-
-	if (!path)
-		return fwrite(buf, 1, len, c->out) == len ? 0 : -1;
-	/* a device or a pipe (/dev/stdout, a FIFO) is written, never replaced */
-	if (stat(path, &sb) == 0 && !S_ISREG(sb.st_mode)) {
-		if (S_ISDIR(sb.st_mode) || !(f = fopen(path, "w"))) {
-			bc_err_set(&c->e, "-o %.200s: %s", path, S_ISDIR(sb.st_mode) ? "is a folder" : strerror(errno));
-			return -1;
-		}
-		if (fwrite(buf, 1, len, f) != len || fclose(f) != 0) {
-			bc_err_set(&c->e, "-o %.200s: writing failed", path);
-			return -1;
-		}
-		return 0;
-	}
-	if (snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", path) >= (int)sizeof tmp) {
-		bc_err_set(&c->e, "-o: file name too long");
-		return -1;
-	}
-	fd = mkstemp(tmp);
-	if (fd < 0 || !(f = fdopen(fd, "w"))) {
-		bc_err_set(&c->e, "-o %.200s: %s", path, strerror(errno));
-		if (fd >= 0) {
-			close(fd);
-			unlink(tmp);
-		}
-		return -1;
-	}
-	if (fwrite(buf, 1, len, f) != len || fclose(f) != 0) {
-		bc_err_set(&c->e, "-o %.200s: writing failed: %s", path, strerror(errno));
-		unlink(tmp);
-		return -1;
-	}
-	if (rename(tmp, path) != 0) {
-		bc_err_set(&c->e, "-o %.200s: %s", path, strerror(errno));
-		unlink(tmp);
-		return -1;
-	}
-	return 0;
-}
-
 int cmd_diagram(struct bc_cli *c, int argc, char **argv)
 {
 	struct diagram_args a;
@@ -734,7 +677,7 @@ int cmd_diagram(struct bc_cli *c, int argc, char **argv)
 	}
 	c->raw_output = true;
 	if (rc == 0)
-		rc = write_out(c, a.output, buf, len);
+		rc = bc_cli_write_file(c, c->output, buf, len);
 	free(buf);
 	return rc == 0 ? BC_EXIT_OK : BC_EXIT_USAGE;
 }

@@ -1,5 +1,6 @@
 /* The dispatcher: git-style table of subcommands; --help is generated from it. */
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -92,6 +93,8 @@ static const char global_usage[] =
 	"global options (before or after the subcommand):\n"
 	"  -f, --format table|csv|json   output format (default table)\n"
 	"  -u, --units si|us             units of table and CSV output (default si)\n"
+	"  -o, --output FILE             write FILE (atomically; its extension .csv, .json, .txt or .table\n"
+	"                                names the format unless -f is given; diagram: .svg; - is stdout)\n"
 	"      --load NAME               load condition (default: the first in the file)\n"
 	"      --set KEY=VALUE           override a vehicle-file value by its dotted path\n"
 	"  -h, --help                    this help; brakecalc help SUBCOMMAND\n"
@@ -229,7 +232,8 @@ static int unknown_cmd(FILE *err, const char *name)
 static int takes_value(const char *a)
 {
 	return strcmp(a, "-f") == 0 || strcmp(a, "-u") == 0 || strcmp(a, "--format") == 0 ||
-	       strcmp(a, "--units") == 0 || strcmp(a, "--load") == 0 || strcmp(a, "--set") == 0;
+	       strcmp(a, "--units") == 0 || strcmp(a, "--load") == 0 || strcmp(a, "--set") == 0 ||
+	       strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0;
 }
 
 static int wants_help(int argc, char **argv)
@@ -247,6 +251,25 @@ static int wants_help(int argc, char **argv)
 
 static int finish_output(struct bc_cli *c, int rc)
 {
+	if (rc != BC_EXIT_USAGE && !c->raw_output && c->output && strcmp(c->output, "-") != 0) {
+		/* -o FILE (SPEC 4.18): rendered whole, then written atomically */
+		char *buf = NULL;
+		size_t len = 0;
+		FILE *m = open_memstream(&buf, &len);
+		int wr = m ? bc_doc_write(m, &c->doc, c->fmt, c->units) : -1;
+
+		if (m && fclose(m) != 0)
+			wr = -1;
+		if (wr != 0) {
+			fprintf(c->err, "brakecalc: out of memory\n");
+			rc = BC_EXIT_USAGE;
+		} else if (bc_cli_write_file(c, c->output, buf, len) != 0) {
+			fprintf(c->err, "brakecalc: %s\n", c->e.msg);
+			rc = BC_EXIT_USAGE;
+		}
+		free(buf);
+		return rc;
+	}
 	if (rc != BC_EXIT_USAGE && !c->raw_output && bc_doc_write(c->out, &c->doc, c->fmt, c->units) != 0) {
 		fprintf(c->err, "brakecalc: out of memory\n");
 		rc = BC_EXIT_USAGE;
@@ -320,6 +343,7 @@ int bc_main(int argc, char **argv, FILE *out, FILE *err)
 	memset(&c, 0, sizeof c);
 	c.out = out;
 	c.err = err;
+	c.cmd_name = cmd->name;
 	bc_doc_init(&c.doc);
 	rc = cmd->run(&c, n, sub_argv);
 	if (rc == BC_EXIT_USAGE)

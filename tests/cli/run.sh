@@ -566,13 +566,20 @@ echo old >"$T/old.svg"
 bc diagram vehicles/gillespie-car.yaml -o "$T/old.svg" --requirements "$T/nosuch.yaml" 2>/dev/null
 [ $? -eq 2 ] && [ "$(cat "$T/old.svg")" = old ] && ok || bad "a failing run changed the existing file"
 bc diagram vehicles/gillespie-car.yaml -o "$T/nodir/x.svg" 2>/dev/null; [ $? -eq 2 ] && [ ! -e "$T/nodir" ] && ok || bad "-o into a missing folder"
-bc diagram vehicles/gillespie-car.yaml -o /dev/stdout >"$T/dev.svg" && cmp -s "$T/dev.svg" "$T/g.svg" && [ -c /dev/stdout ] || [ -p /dev/stdout ] || [ -f "$T/dev.svg" ] && ok || bad "-o /dev/stdout"
+# -o /dev/stdout writes through the link, never replacing it (stdout a file here)
+if [ -L /dev/stdout ] || [ -c /dev/stdout ]; then
+	bc diagram vehicles/gillespie-car.yaml -o /dev/stdout >"$T/dev.svg" && cmp -s "$T/dev.svg" "$T/g.svg" &&
+		{ [ -L /dev/stdout ] || [ -c /dev/stdout ]; } && ok || bad "-o /dev/stdout: $(ls -la /dev/stdout)"
+	bc stop vehicles/gillespie-car.yaml --speed 50km/h --decel 0.5g -f csv -o /dev/stdout >"$T/dev.csv" &&
+		bc stop vehicles/gillespie-car.yaml --speed 50km/h --decel 0.5g -f csv | cmp -s - "$T/dev.csv" &&
+		{ [ -L /dev/stdout ] || [ -c /dev/stdout ]; } && ok || bad "stop -f csv -o /dev/stdout"
+fi
 expect_usage diagram-dir "is a folder" diagram vehicles/gillespie-car.yaml -o "$T"
 expect_usage diagram-kind "--kind: expected force, adhesion, efficiency or coefficient" diagram vehicles/gillespie-car.yaml --kind pie
 expect_usage diagram-mu "--mu: expected a number, got 'x'" diagram vehicles/gillespie-car.yaml --mu 0.3,x
 expect_usage diagram-cat "--category goes with --kind adhesion" diagram vehicles/gillespie-car.yaml --category N1
 expect_usage diagram-o "option '-o' needs a value" diagram vehicles/gillespie-car.yaml -o
-expect_usage stop-o "unknown option '-o'" stop vehicles/gillespie-car.yaml -o x
+expect_usage stop-o "-o x: name the format by the extension" stop vehicles/gillespie-car.yaml -o x
 
 # ---- command line ----
 expect_usage unknown-cmd "unknown command 'stpo' (did you mean 'stop'?)" stpo vehicles/gillespie-car.yaml
@@ -2303,5 +2310,34 @@ jcheck "miles a year" "$T/ly2.json" lockups_per_year 934.2 1e-9
 expect_usage "applications per mile 0" "--applications-per-mile" efficiency $GC --lockup-risk --monte-carlo 100 \
 	--road-mu 0.5 --applications-per-mile 0
 expect_usage "miles a year without risk" "go with --lockup-risk" efficiency $GC --miles-per-year 5000
+# ---- SPEC 4.18: -o FILE, atomic, by extension ----
+mkdir -p "$T/od"
+for ext in csv json txt table CSV; do
+	case $ext in csv|CSV) f=csv ;; json) f=json ;; *) f=table ;; esac
+	bc efficiency $GC -o "$T/od/e.$ext" >"$T/od/stdout" 2>"$T/err" && [ ! -s "$T/od/stdout" ] && ok || bad "-o e.$ext: $(cat "$T/err")"
+	bc efficiency $GC -f $f >"$T/od/ref"
+	cmp -s "$T/od/ref" "$T/od/e.$ext" && ok || bad "-o e.$ext differs from -f $f on stdout"
+done
+bc stop $GC --speed 100km/h --decel 0.7g -f json >"$T/od/sref"
+bc stop $GC --speed 100km/h --decel 0.7g -f json -o "$T/od/s.dat" && cmp -s "$T/od/s.dat" "$T/od/sref" && ok || bad "-f json -o s.dat"
+bc efficiency $GC -f table -o - >"$T/od/dash" && bc efficiency $GC -f table | cmp -s - "$T/od/dash" && ok || bad "-o - is not stdout"
+# the mode a plain create gives, 0666 less the umask
+( umask 027; bc efficiency $GC -o "$T/od/m.csv" ) && [ "$(stat -c %a "$T/od/m.csv")" = 640 ] && ok || bad "-o mode $(stat -c %a "$T/od/m.csv")"
+# a failing run leaves FILE as it was and no temporary file
+echo old >"$T/od/keep.json"
+expect_usage "-o failing run" "stop needs --speed" stop $GC -o "$T/od/keep.json"
+[ "$(cat "$T/od/keep.json")" = old ] && [ "$(ls "$T/od" | grep -c tmp)" = 0 ] && ok || bad "-o failing run touched the file: $(ls "$T/od")"
+expect_usage "-o failing run, no file" "stop needs --speed" stop $GC -o "$T/od/new.json"
+[ ! -e "$T/od/new.json" ] && ok || bad "-o failing run made a file"
+# exit 1 is written
+bc check $GC --standard ece-r13h -o "$T/od/c.json"; rc=$?
+[ $rc -eq 1 ] && grep -q '"pass": false' "$T/od/c.json" && ok || bad "-o exit 1 result: rc $rc"
+expect_usage "-o unknown extension" ".csv, .json, .txt or .table" ideal $GC -o "$T/od/x.xls"
+expect_usage "-o no extension" ".csv, .json, .txt or .table" ideal $GC -o "$T/od/x"
+expect_usage "-o svg from ideal" "only diagram writes SVG" ideal $GC -o "$T/od/x.svg"
+expect_usage "-o csv from diagram" "diagram writes SVG" diagram $GC -o "$T/od/x.csv"
+[ ! -e "$T/od/x.xls" ] && [ ! -e "$T/od/x.svg" ] && [ ! -e "$T/od/x.csv" ] && ok || bad "a refused -o made a file"
+bc diagram $GC -o "$T/od/d.SVG" && grep -q '<svg' "$T/od/d.SVG" && ok || bad "diagram -o d.SVG"
+expect_usage "-o twice" "given twice" ideal $GC -o "$T/od/a.csv" --output "$T/od/b.csv"
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
