@@ -617,6 +617,10 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	}
 	bc_out_str(d, r, "load", "Load", c->load->name);
 	bc_out_str(d, r, "mode", "Brake input", a.mode ? mode_names[a.mode] : "spring brakes");
+	/* SPEC 4.18: the surface of --mu (null in the other modes); JSON only
+	 * until 4.18's output changes move the tables */
+	bc_out_num(d, r, "mu", "Surface friction", BC_Q_NONE, 3, a.mode == O_MU ? a.value : BC_NAN);
+	bc_out_json_only(r);
 	bc_out_str(d, r, "brake_state", "Brake state", a.state_name);
 	if (v->wet_road_engaged)
 		bc_out_num(d, r, "wet_road_valve", "Wet-road valve (front pressure factor)", BC_Q_NONE, 3,

@@ -2339,5 +2339,10 @@ expect_usage "-o csv from diagram" "diagram writes SVG" diagram $GC -o "$T/od/x.
 [ ! -e "$T/od/x.xls" ] && [ ! -e "$T/od/x.svg" ] && [ ! -e "$T/od/x.csv" ] && ok || bad "a refused -o made a file"
 bc diagram $GC -o "$T/od/d.SVG" && grep -q '<svg' "$T/od/d.SVG" && ok || bad "diagram -o d.SVG"
 expect_usage "-o twice" "given twice" ideal $GC -o "$T/od/a.csv" --output "$T/od/b.csv"
+# stop's mu: the surface of --mu, null otherwise
+run_json "stop mu" "$T/smu.json" stop $GC --speed 100km/h --mu 0.81
+jcheck "stop mu" "$T/smu.json" mu 0.81 0
+run_json "stop mu null" "$T/smn.json" stop $GC --speed 100km/h --decel 0.5g
+jstr "stop mu null" "$T/smn.json" mu null
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
