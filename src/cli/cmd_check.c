@@ -6,7 +6,7 @@
 
 enum {
 	O_STANDARD = 1, O_LIST, O_MU, O_SPEED, O_GRADE, O_WET, O_PEDAL, O_CATEGORY, O_MAXSPEED, O_HOT_STOP, O_HOT_P,
-	O_HOT_PEDAL
+	O_HOT_PEDAL, O_OVER_LIMIT
 };
 
 static const struct bc_optdef check_opts[] = {
@@ -14,6 +14,7 @@ static const struct bc_optdef check_opts[] = {
 	{ "speed", 1, O_SPEED },       { "grade", 1, O_GRADE }, { "wet-road", 0, O_WET },
 	{ "pedal-force", 1, O_PEDAL }, { "category", 1, O_CATEGORY }, { "max-speed", 1, O_MAXSPEED },
 	{ "hot-stop", 1, O_HOT_STOP }, { "hot-pressure", 1, O_HOT_P }, { "hot-pedal-force", 1, O_HOT_PEDAL },
+	{ "allow-over-limit", 0, O_OVER_LIMIT },
 };
 
 const struct bc_optset bc_check_optset = BC_OPTSET(check_opts);
@@ -24,6 +25,7 @@ struct check_args {
 	double mu, speed, grade, pedal;
 	int category;
 	double max_speed, hot_stop, hot_value;
+	int hot_opt;         /* O_HOT_P or O_HOT_PEDAL, the one given */
 };
 
 static int check_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
@@ -54,10 +56,12 @@ static int check_opt(struct bc_cli *c, void *state, int id, const char *opt, con
 		return 0;
 	case O_HOT_P:
 	case O_HOT_PEDAL:
-		if (BC_SEEN(a, O_HOT_P) || BC_SEEN(a, O_HOT_PEDAL)) {
+		/* (the parser has set this option's own bit already) */
+		if (a->hot_opt) {
 			bc_err_set(&c->e, "%s: give one of --hot-pressure and --hot-pedal-force", opt);
 			return -1;
 		}
+		a->hot_opt = id;
 		if (bc_cli_qty(c, opt, arg, id == O_HOT_P ? BC_DIM_PRESSURE : BC_DIM_FORCE, 0, &a->hot_value))
 			return -1;
 		if (!(a->hot_value > 0)) {
@@ -408,7 +412,7 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 			return -1;
 		if (isfinite(in.hot_pressure_pa) &&
 		    bc_cli_check_over_limit(c, BC_SEEN(a, O_HOT_P) ? "--hot-pressure" : "--hot-pedal-force",
-					    in.hot_pressure_pa, th.p_max_pa, by, false))
+					    in.hot_pressure_pa, th.p_max_pa, by, BC_SEEN(a, O_OVER_LIMIT)))
 			return -1;
 		in.thermal = &th;
 		/* the laden load: the gvwr role's, else the heaviest, unless --load */

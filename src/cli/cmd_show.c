@@ -69,7 +69,7 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 	const struct bc_vehicle *v;
 	const struct bc_hydraulics *h;
 	size_t i;
-	bool has_groups = false;
+	bool has_groups = false, any_thermal = false;
 	unsigned seen = 0;
 	double static_n[BC_MAX_AXLES];
 
@@ -224,6 +224,8 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 		show_units(c, r);
 	bc_static_axle_loads(v, c->load, static_n);
 	arr = bc_out_arr(d, r, "axles", "Brakes");
+	for (i = 0; i < (size_t)v->naxles; i++)
+		any_thermal = any_thermal || v->thermal[i].present;
 	for (i = 0; i < (size_t)v->naxles; i++) {
 		const struct bc_axle *ax = &v->axle[i];
 
@@ -288,7 +290,12 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 			bc_out_num(d, to, "specific_heat", "c", BC_Q_NONE, 1,
 				   th->specific_heat > 0 ? th->specific_heat : BC_NAN);
 			bc_out_num(d, to, "fade_rows", "fade rows", BC_Q_COUNT, 0, th->nfade);
-			bc_out_num(d, row, "heat_partition", "gamma", BC_Q_NONE, 4, th->heat_partition);
+		}
+		if (any_thermal) {
+			/* tables and CSV: every row the same columns (null without keys) */
+			const struct bc_thermal *th = &v->thermal[i];
+
+			bc_out_num(d, row, "heat_partition", "gamma", BC_Q_NONE, 4, th->present ? th->heat_partition : BC_NAN);
 			bc_out_table_only(row);
 			bc_out_num(d, row, "rotor_mass", "rotor m", BC_Q_MASS, 2, th->mass_kg > 0 ? th->mass_kg : BC_NAN);
 			bc_out_table_only(row);

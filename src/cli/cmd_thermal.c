@@ -13,7 +13,7 @@ enum {
 	O_SPEED = 1, O_FINAL, O_DECEL, O_FORCE, O_PRESSURE, O_PEDAL, O_STOPS, O_INTERVAL, O_HOLD, O_COOLING,
 	O_CYCLE, O_PRESET, O_CATEGORY, O_MAXSPEED, O_DESCENT, O_GRADE, O_DISTANCE, O_TIME, O_NO_RET, O_HOT_STOP,
 	O_HOT_P, O_HOT_PEDAL, O_AMBIENT, O_INIT_T, O_SLIP, O_NO_FADE, O_NO_AERO, O_NO_ROLLING, O_GEAR, O_CLEARANCE,
-	O_RISE, O_EVERY, O_T_END, O_NOPTS
+	O_RISE, O_EVERY, O_T_END, O_OVER_LIMIT, O_NOPTS
 };
 #define HI(id) ((id) | BC_OPT_MULTI) /* checked once here, not by the parser */
 
@@ -51,6 +51,7 @@ static const struct bc_optdef thermal_opts[] = {
 	{ "rise-time", 1, O_RISE },
 	{ "every", 1, HI(O_EVERY) },
 	{ "t-end", 1, HI(O_T_END) },
+	{ "allow-over-limit", 0, HI(O_OVER_LIMIT) },
 };
 
 const struct bc_optset bc_thermal_optset = BC_OPTSET(thermal_opts);
@@ -218,7 +219,8 @@ static const char *kept(struct bc_doc *d, const char *prefix, const char *name)
 }
 
 /* The error of a run's status, naming the application (0: the hot stop). */
-static int run_error(struct bc_cli *c, enum bc_status st, int app, const struct bc_th_app_out *o)
+static int run_error(struct bc_cli *c, enum bc_status st, int app, const struct bc_th_app_out *o,
+		     const struct bc_th_run *run)
 {
 	char what[40];
 
@@ -226,10 +228,18 @@ static int run_error(struct bc_cli *c, enum bc_status st, int app, const struct 
 		snprintf(what, sizeof what, "application %d", app);
 	else
 		snprintf(what, sizeof what, "the hot stop");
-	if (st == BC_ENOSTOP && o && isfinite(o->fail_time))
+	if (run && run->stiff)
+		bc_err_set(&c->e, "thermal: %s: at t = %.3f s the integration cannot hold its tolerance (a brake's m c "
+			   "too small for its heating or cooling?)", what, run->t);
+	else if (run && run->fade_error)
+		bc_err_set(&c->e, "thermal: %s: a shoe self-locks at the lining friction of the fade table", what);
+	else if (st == BC_ENOSTOP && o && o->unreachable)
+		bc_err_set(&c->e, "thermal: %s: the vehicle cannot slow to %.2f km/h: the retarding force there is <= 0 "
+			   "(brakes, rolling and drag against the grade)", what, o->fail_speed / BC_KMH_MPS);
+	else if (st == BC_ENOSTOP && o && isfinite(o->fail_time))
 		bc_err_set(&c->e, "thermal: %s: the brakes no longer slow the vehicle at t = %.2f s, "
 			   "%.2f km/h (fade, or the retarding force at its onset is not > 0)", what, o->fail_time,
-			   o->fail_speed * 3.6);
+			   o->fail_speed / BC_KMH_MPS);
 	else
 		bc_err_set(&c->e, "thermal: %s: %s", what, bc_status_str(st));
 	return BC_EXIT_USAGE;
@@ -386,7 +396,7 @@ static int plan_preset(struct bc_cli *c, struct thermal_args *a, struct plan *pl
 	laden_load(c);
 	if (p->descent) {
 		pl->mode = 2;
-		pl->descent_speed = p->speed_kmh / 3.6;
+		pl->descent_speed = p->speed_kmh * BC_KMH_MPS;
 		pl->descent_grade = p->grade;
 		pl->descent_time = p->distance_m / pl->descent_speed;
 		return 0;
@@ -469,7 +479,7 @@ static int make_plan(struct bc_cli *c, struct thermal_args *a, struct plan *pl, 
 			return -1;
 		for (k = 0; k < pl->napps; k++)
 			if (pl->ctrl == BC_TH_PRESSURE &&
-			    bc_cli_check_over_limit(c, "--cycle's pressure", apps[k].value, p_max, by, false))
+			    bc_cli_check_over_limit(c, "--cycle's pressure", apps[k].value, p_max, by, seen(a, O_OVER_LIMIT)))
 				return -1;
 		pl->mode = 1;
 		pl->hold = seen(a, O_HOLD);
@@ -508,7 +518,8 @@ static int make_plan(struct bc_cli *c, struct thermal_args *a, struct plan *pl, 
 		a->value = pa;
 	}
 	if (pl->ctrl == BC_TH_PRESSURE &&
-	    bc_cli_check_over_limit(c, a->ctrl_opt == O_PEDAL ? "--pedal-force" : "--pressure", a->value, p_max, by, false))
+	    bc_cli_check_over_limit(c, a->ctrl_opt == O_PEDAL ? "--pedal-force" : "--pressure", a->value, p_max, by,
+				    seen(a, O_OVER_LIMIT)))
 		return -1;
 	pl->mode = seen(a, O_STOPS) ? 1 : 0;
 	pl->napps = seen(a, O_STOPS) ? (int)a->stops : 1;
@@ -606,7 +617,13 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		if (!(v->axle[j].count > 0 && v->axle[j].gain_m3 > 0))
 			continue;
 		if (!v->thermal[j].present || !(v->thermal[j].mass_kg > 0) || !(v->thermal[j].specific_heat > 0)) {
-			snprintf(key, sizeof key, "%s.thermal.rotor.%s", c->vdoc.axles_form ? "axles.NAME.brakes" : "brakes.AXLE",
+			char where[64];
+
+			if (c->vdoc.axles_form)
+				snprintf(where, sizeof where, "axles.%s.brakes", v->axle[j].name);
+			else
+				snprintf(where, sizeof where, "brakes.%s", j == 0 ? "front" : "rear");
+			snprintf(key, sizeof key, "%s.thermal.rotor.%s", where,
 				 !v->thermal[j].present || !(v->thermal[j].mass_kg > 0) ? "mass" : "specific_heat");
 			bc_err_set(&c->e, "thermal needs %s for axle '%s' (every braked axle's rotor mass and specific heat)",
 				   key, v->axle[j].name);
@@ -660,7 +677,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		hot_p = a.hot_value;
 	}
 	if (isfinite(hot_p) && bc_cli_check_over_limit(c, a.hot_opt == O_HOT_P ? "--hot-pressure" : "--hot-pedal-force",
-						      hot_p, p_max, by, false))
+						      hot_p, p_max, by, seen(&a, O_OVER_LIMIT)))
 		goto out;
 	if (isfinite(hot_p) && !(hot_p > 0)) {
 		bc_err_set(&c->e, "--hot-pressure and --hot-pedal-force must be > 0");
@@ -685,6 +702,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 	o.gear = a.gear;
 	o.p_max_pa = p_max;
 	o.every_s = seen(&a, O_EVERY) ? a.every : pl.mode == 0 ? 0.1 : 1.0;
+	o.rows_from = pl.mode == 1 ? pl.app[0].t : 0.0; /* rows from the first onset */
 	for (j = 0; j < v->naxles; j++)
 		row_keys[j] = v->thermal[j].present ? kept(d, "temperature_", v->axle[j].name) : NULL;
 	if (bc_th_init(run, v, &o) != BC_OK) {
@@ -738,7 +756,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		if (st == BC_ENOSTOP) {
 			bc_err_set(&c->e, "thermal --descent: the brakes can no longer hold %.2f km/h at t = %.0f s "
 				   "(the pressure they need is beyond the %.6g kPa the system can make)",
-				   pl.descent_speed * 3.6, dout.fail_time, p_max / 1e3);
+				   pl.descent_speed / BC_KMH_MPS, dout.fail_time, p_max / 1e3);
 			goto out;
 		}
 		if (st != BC_OK) {
@@ -765,13 +783,13 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 				}
 				st = bc_th_cruise(run, vc, onset);
 				if (st != BC_OK) {
-					rc_exit = run_error(c, st, k + 1, NULL);
+					rc_exit = run_error(c, st, k + 1, NULL, run);
 					goto out;
 				}
 			} else if (onset > 0) {
 				st = bc_th_cruise(run, pl.cooling >= 0 ? pl.cooling : pl.app[0].v1, onset);
 				if (st != BC_OK) {
-					rc_exit = run_error(c, st, k + 1, NULL);
+					rc_exit = run_error(c, st, k + 1, NULL, run);
 					goto out;
 				}
 			}
@@ -781,7 +799,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 			}
 			st = bc_th_apply(run, pl.app[k].v1, pl.app[k].v2, ctrl, value, &outs[k]);
 			if (st != BC_OK) {
-				rc_exit = run_error(c, st, k + 1, &outs[k]);
+				rc_exit = run_error(c, st, k + 1, &outs[k], run);
 				goto out;
 			}
 			if (k == 0)
@@ -802,7 +820,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		if (seen(&a, O_T_END) && a.t_end > run->t) {
 			st = bc_th_cruise(run, pl.app[pl.napps - 1].v2, a.t_end);
 			if (st != BC_OK) {
-				rc_exit = run_error(c, st, pl.napps, NULL);
+				rc_exit = run_error(c, st, pl.napps, NULL, run);
 				goto out;
 			}
 		}
@@ -947,7 +965,7 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		run->on_row = NULL;
 		st = bc_th_apply(run, a.hot_stop, 0, BC_TH_PRESSURE, p, &hot);
 		if (st != BC_OK) {
-			rc_exit = run_error(c, st, 0, &hot);
+			rc_exit = run_error(c, st, 0, &hot, run);
 			goto out;
 		}
 		if (bc_th_init(twin, v, &o) != BC_OK || bc_th_apply(twin, a.hot_stop, 0, BC_TH_PRESSURE, p, &hot_cold) != BC_OK)

@@ -56,7 +56,7 @@ static const struct bc_cmd commands[] = {
 	  "brakecalc check VEHICLE.yaml [--standard NAME] [--mu MU] [--speed V] [--grade G]\n"
 	  "       [--pedal-force F] [--wet-road]\n"
 	  "brakecalc check VEHICLE.yaml --standard ece-r13-type1 --hot-stop V [--hot-pressure P | --hot-pedal-force F]\n"
-	  "       [--category M1..N3] [--max-speed V]\n"
+	  "       [--category M1..N3] [--max-speed V] [--allow-over-limit]\n"
 	  "brakecalc check --list\n", &bc_check_optset },
 	{ "diagram", cmd_diagram, "SVG brake-force, adhesion-utilisation and efficiency diagrams",
 	  "brakecalc diagram VEHICLE.yaml [--kind force|adhesion|efficiency|coefficient] [-o|--output FILE.svg]\n"
@@ -84,7 +84,7 @@ static const struct bc_cmd commands[] = {
 	  "       [--category M1..N3] [--max-speed V]\n"
 	  "       [--hot-stop V [--hot-pressure P | --hot-pedal-force F]] [--ambient T] [--initial-temperature T]\n"
 	  "       [--slip S] [--no-fade] [--no-aero] [--no-rolling] [--gear N] [--clearance-time T]\n"
-	  "       [--rise-time T] [--every T]\n", &bc_thermal_optset },
+	  "       [--rise-time T] [--every T] [--allow-over-limit]\n", &bc_thermal_optset },
 };
 
 #define NCOMMANDS (sizeof commands / sizeof commands[0])

@@ -50,7 +50,8 @@ struct bc_th_opts {
 	int gear;                    /* > 0: the driveline engaged (SPEC 4.17) */
 	double p_max_pa;             /* SPEC 4.13's limit (inf: none) */
 	struct bc_response resp[BC_MAX_AXLES];
-	double every_s;              /* rows at k every_s from t = 0 (0: none) */
+	double every_s;              /* rows at rows_from + k every_s (0: none) */
+	double rows_from;            /* the first onset (0 for a single stop or a descent) */
 	/* `stop`'s forces (SPEC 4.16): with fixed_shares a force control puts
 	 * share[j] of it on axle j (its response ramp on top), not the curve's
 	 * split at a pressure */
@@ -99,7 +100,8 @@ struct bc_th_run {
 	double temp_max_k[BC_MAX_AXLES];
 	double h;                     /* the step the error control chose last */
 	double t_step;                /* the present step's start */
-	double t_row;                 /* the next row's time */
+	double t_row;                 /* the next row's time, rows_from + k_row every_s */
+	double k_row;
 	double t_last_row;            /* the last row's (rows_out: one was emitted) */
 	bool rows_out;
 	long rows_left;               /* > 0: rows still wanted; at 0 no step ends on a row time (0 at init: no cap) */
@@ -118,6 +120,7 @@ struct bc_th_run {
 	double retarder_n;            /* a descent's retarder force */
 	bool limited;                 /* the application pressure was held at p_max */
 	bool fade_error;              /* a shoe self-locked at a table's friction */
+	bool stiff;                   /* a step could not meet the tolerance (BC_ENOROOT) */
 };
 
 /* Start a run at t = 0, at rest with the initial temperatures. BC_EINVAL
@@ -135,6 +138,7 @@ struct bc_th_app_out {
 	double s_at_vb, s_at_ve;      /* distance at 0.8 v1 and 0.1 v1 (mfdd) */
 	double mfdd;                  /* (vb^2 - ve^2) / (2 (s_e - s_b)); NaN when v2 > 0.1 v1 */
 	double fail_time, fail_speed; /* BC_ENOSTOP: where the brakes stopped slowing the vehicle */
+	bool unreachable;             /* BC_ENOSTOP: no retarding force at v2 (fail_speed), even unfaded */
 };
 enum bc_status bc_th_apply(struct bc_th_run *r, double v1, double v2, enum bc_th_ctrl ctrl, double value,
 			   struct bc_th_app_out *out);

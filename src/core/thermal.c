@@ -322,7 +322,8 @@ enum bc_status bc_th_init(struct bc_th_run *r, const struct bc_vehicle *v, const
 		r->x[BC_TH_T(r->n, j)] = o->initial_k[j];
 		r->temp_max_k[j] = o->initial_k[j];
 	}
-	r->t_row = o->every_s > 0 ? 0.0 : BC_INF;
+	r->k_row = 0;
+	r->t_row = o->every_s > 0 ? o->rows_from : BC_INF;
 	r->h = 1e-3;
 	return BC_OK;
 }
@@ -344,6 +345,15 @@ static void state_row(struct bc_th_run *r, double t, const double *x, struct bc_
 	}
 }
 
+/* k every: k / (1 / every) when 1 / every is a whole number (0.3, not
+ * 0.30000000000000004), else k x every (as simulate's periods). */
+static double row_offset(double every, double k)
+{
+	double rate = 1 / every, n = floor(rate + 0.5);
+
+	return n >= 1 && fabs(rate - n) <= 1e-9 * rate ? k / n : k * every;
+}
+
 void bc_th_emit_row(struct bc_th_run *r)
 {
 	struct bc_th_row row;
@@ -359,6 +369,19 @@ void bc_th_emit_row(struct bc_th_run *r)
 	if (r->rows_left > 0 && --r->rows_left == 0) {
 		r->rows_capped = true; /* no more rows: steps no longer end on their times */
 		r->t_row = BC_INF;
+		return;
+	}
+	/* the next row: rows_from + k every, k the first past this time (never
+	 * an accumulated sum, and no loop however small every is) */
+	if (r->o.every_s > 0) {
+		double k = floor((r->t - r->o.rows_from) / r->o.every_s) + 1;
+
+		if (k <= r->k_row)
+			k = r->k_row + 1;
+		r->k_row = k;
+		r->t_row = r->o.rows_from + row_offset(r->o.every_s, k);
+		if (!(r->t_row > r->t)) /* every below the spacing of doubles at t */
+			r->t_row = BC_INF;
 	}
 }
 
@@ -408,15 +431,8 @@ static void accept(struct bc_th_run *r, double t, const double *xn)
 		if (xn[BC_TH_T(r->n, j)] > r->temp_max_k[j])
 			r->temp_max_k[j] = xn[BC_TH_T(r->n, j)];
 	record(r);
-	if (r->on_row && t >= r->t_row - 1e-9 * fmax(1, fabs(t))) {
-		bc_th_emit_row(r);
-		if (r->rows_capped)
-			return;
-		r->t_row += r->o.every_s;
-		/* a row time the step passed by rounding is not emitted twice */
-		while (r->t_row <= t + 1e-9 * fmax(1, fabs(t)))
-			r->t_row += r->o.every_s;
-	}
+	if (r->on_row && t >= r->t_row - 1e-9 * fmax(1, fabs(t)))
+		bc_th_emit_row(r); /* (and the next row's time) */
 }
 
 /* One adaptive step of at most h_lim from the state: the accepted length. */
@@ -433,7 +449,14 @@ static double try_step(struct bc_th_run *r, double h_lim, double *xn)
 		if (r->h_max > 0)
 			h = fmin(h, r->h_max);
 		err = bc_dp45_step(deriv, r, r->t, r->x, nx, h, atol, xn);
-		if (err <= r->o.rtol || h < 1e-12) {
+		for (i = 0; i < nx; i++)
+			if (!isfinite(xn[i]))
+				err = BC_INF; /* (the norm's fmax passes a NaN by) */
+		if (!(err <= r->o.rtol) && h < 1e-12 * fmax(1, fabs(r->t))) {
+			r->stiff = true; /* the tolerance cannot be met: no silent blow-up */
+			return h;
+		}
+		if (err <= r->o.rtol) {
 			double g = err > 0 ? 0.9 * pow(r->o.rtol / err, 0.2) : 5;
 
 			/* the error control's step, not the cut one */
@@ -441,7 +464,7 @@ static double try_step(struct bc_th_run *r, double h_lim, double *xn)
 				r->h = h * fmin(5, fmax(0.2, g));
 			return h;
 		}
-		r->h = h * fmax(0.1, 0.9 * pow(r->o.rtol / err, 0.2));
+		r->h = h * (isfinite(err) ? fmax(0.1, 0.9 * pow(r->o.rtol / err, 0.2)) : 0.1);
 	}
 }
 
@@ -456,13 +479,16 @@ static enum bc_status advance(struct bc_th_run *r, double t_end, double v_stop, 
 	if (hit)
 		*hit = false;
 	while (r->t < t_end) {
-		double lim = fmin(t_end, fmin(next_kink(r, r->t), r->t_row)) - r->t, h;
+		double target = fmin(t_end, fmin(next_kink(r, r->t), r->on_row ? r->t_row : BC_INF)), lim, h;
 
-		if (lim <= 0)
-			lim = t_end - r->t;
+		if (!(target > r->t))
+			target = t_end;
+		lim = target - r->t;
 		if (++steps > 20000000L)
 			return BC_ENOSTOP;
 		h = try_step(r, lim, xn);
+		if (r->stiff)
+			return BC_ENOROOT;
 		if (r->phase == BC_TH_APPLY && xn[BC_TH_V] <= v_stop) {
 			/* the event: a step that ends at v_stop by the secant on h */
 			double ha = 0, va = r->x[BC_TH_V], hb = h, vb = xn[BC_TH_V], hm, x2[BC_ODE_MAX];
@@ -498,7 +524,8 @@ static enum bc_status advance(struct bc_th_run *r, double t_end, double v_stop, 
 				*hit = true;
 			return BC_OK;
 		}
-		accept(r, r->t + h, xn);
+		/* a step to the limit ends on it exactly (a row's k every, a kink) */
+		accept(r, h >= lim ? target : r->t + h, xn);
 	}
 	return BC_OK;
 }
@@ -539,14 +566,11 @@ static double onset_force(struct bc_th_run *r, double v1, double *f, double *pa)
  * starts on). */
 static void row_due(struct bc_th_run *r)
 {
-	if (r->on_row && r->t >= r->t_row - 1e-9 * fmax(1, fabs(r->t))) {
+	if (r->on_row && r->t >= r->t_row - 1e-9 * fmax(1, fabs(r->t)))
 		bc_th_emit_row(r);
-		while (!r->rows_capped && r->t_row <= r->t + 1e-9 * fmax(1, fabs(r->t)))
-			r->t_row += r->o.every_s;
-	}
 }
 
-#define BC_TH_APP_MAX_S 1e5 /* an application this long no longer slows the vehicle */
+#define BC_TH_APP_MAX_S 1e12 /* an application this long no longer slows the vehicle */
 
 enum bc_status bc_th_apply(struct bc_th_run *r, double v1, double v2, enum bc_th_ctrl ctrl, double value,
 			   struct bc_th_app_out *out)
@@ -580,6 +604,17 @@ enum bc_status bc_th_apply(struct bc_th_run *r, double v1, double v2, enum bc_th
 		out->fail_time = r->t;
 		out->fail_speed = v1;
 		return BC_ENOSTOP;
+	}
+	{
+		/* the force grows with speed (drag, f2): reaching v2 needs it > 0
+		 * there (4.7's terminal speed) */
+		double f2[BC_MAX_AXLES], p2;
+
+		if (!(onset_force(r, v2, f2, &p2) > 0)) {
+			out->fail_speed = v2;
+			out->unreachable = true;
+			return BC_ENOSTOP;
+		}
 	}
 	out->limited = r->limited;
 	s0 = r->x[BC_TH_S];
@@ -615,7 +650,9 @@ enum bc_status bc_th_apply(struct bc_th_run *r, double v1, double v2, enum bc_th
 		for (;;) {
 			double v0s = r->x[BC_TH_V];
 
-			st = advance(r, r->t + 60.0, vs, &hit);
+			/* windows of a minute, growing with the application (a gentle
+			 * one takes few of them) */
+			st = advance(r, r->t + fmax(60.0, r->t - r->onset), vs, &hit);
 			if (st != BC_OK)
 				return st;
 			if (r->fade_error)
@@ -681,13 +718,26 @@ enum bc_status bc_th_descent(struct bc_th_run *r, double speed_mps, double durat
 	t_end = r->t + duration_s;
 	row_due(r);
 	while (r->t < t_end) {
-		/* a second at a time (or 1/20000 of a long descent): the time p_max
-		 * is first short is known to it */
-		st = advance(r, fmin(t_end, r->t + fmax(1.0, duration_s / 20000)), 0, NULL);
+		/* a second at a time, or 1/20000 of a long descent: a chunk where
+		 * p_max first falls short is run again a second at a time, so the
+		 * time is known to the second */
+		double chunk = fmax(1.0, duration_s / 20000);
+		struct bc_th_run save = *r;
+
+		st = advance(r, fmin(t_end, r->t + chunk), 0, NULL);
 		if (st != BC_OK)
 			return st;
 		if (r->fade_error)
 			return BC_EINVAL;
+		if (r->limited && chunk > 1.0) {
+			*r = save;
+			r->on_row = NULL; /* the error writes no rows */
+			while (r->t < t_end && !r->limited) {
+				st = advance(r, fmin(t_end, r->t + 1.0), 0, NULL);
+				if (st != BC_OK)
+					return st;
+			}
+		}
 		if (r->limited) {
 			out->fail_time = r->t;
 			return BC_ENOSTOP;
@@ -710,7 +760,7 @@ enum bc_status bc_r13_type1_row(int category, double *cap_mps, double *interval_
 
 	if (category <= BC_CAT_NONE || category > BC_CAT_N3)
 		return BC_EINVAL;
-	*cap_mps = rows[category].cap_kmh / 3.6;
+	*cap_mps = rows[category].cap_kmh * BC_KMH_MPS;
 	*interval_s = rows[category].interval_s;
 	*n = rows[category].n;
 	*verified = rows[category].verified;

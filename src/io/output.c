@@ -40,7 +40,7 @@ static const struct {
 	[BC_Q_ACCEL_PER_FORCE] = { "m/s^2/N", 1, "ft/s^2/lbf", FT_M / LBF_N },
 	[BC_Q_TORQUE] = { "N*m", 1, "lbf*ft", LBF_N * FT_M },
 	[BC_Q_TEMP] = { "degC", 1, "degF", 5.0 / 9 },      /* offsets: bc_qty_display */
-	[BC_Q_HEAT] = { "kJ", 1e3, "BTU", 1055.05585262 }, /* heat (SPEC 4.16) */
+	[BC_Q_HEAT] = { "kJ", 1e3, "BTU", BC_BTU_J }, /* heat (SPEC 4.16) */
 };
 
 double bc_qty_display(enum bc_qty q, enum bc_units u, double si_value)

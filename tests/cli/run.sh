@@ -2267,11 +2267,52 @@ expect_usage "type1 category" "needs the vehicle's category" thermal $SU --prese
 expect_usage "type1 max speed" "needs the maximum speed" thermal $SU --preset ece-r13-type1 --category M2
 expect_usage "preset with --speed" "--speed is not taken with it" thermal $SU --preset ece-r13-type1 --category M2 --speed 10km/h
 expect_usage "thermal --mu" "--mu" thermal $SU --speed 100km/h --mu 0.8
-expect_usage "thermal no keys" "thermal needs brakes.AXLE.thermal.rotor.mass" thermal vehicles/gillespie-car.yaml --speed 100km/h --decel 0.6g
+expect_usage "thermal no keys" "thermal needs brakes.front.thermal.rotor.mass" thermal vehicles/gillespie-car.yaml --speed 100km/h --decel 0.6g
 expect_usage "thermal no control" "say how hard it brakes" thermal $SU --speed 100km/h
 expect_usage "thermal over limit" "above the" thermal vehicles/mining-truck.yaml --speed 30km/h --pressure 1MPa
 expect_usage "thermal bare ambient" "outside 150-3000 K" thermal $SU --speed 100km/h --decel 0.6g --ambient 20
 expect_usage "thermal category" "--category: expected M1" thermal $SU --preset ece-r13-type1 --category X9 --max-speed 100km/h
+# review regressions (SPEC 4.16): the cold twin and the hot stop end their
+# steps on the ramp's kinks (a clearance time, rise 0): the cold twin of the
+# first application is the application itself; v 0.3 + v^2/6 = 88.97 m
+run_json "clearance cold twin" "$T/cc.json" thermal $SU --speed 80km/h --decel 3 --clearance-time 0.3 --hot-stop 80km/h
+jcheck "clearance ratio 1" "$T/cc.json" applications.0.performance_ratio 1 1e-9
+jcheck "clearance distance" "$T/cc.json" applications.0.distance 88.9711934 1e-6
+jcheck "clearance hot stop" "$T/cc.json" hot_stop.distance 88.9711934 1e-6
+# rows at k DT exactly (0.3, not 0.30000000000000004); a tiny --every ends
+jcheck "row 3 time" "$T/tp.json" rows.3.t 0.3 0
+timeout 30 "$BC" thermal $TPC --speed 100km/h --decel 5 --every 1e-15 -f csv >/dev/null 2>&1 && ok || bad "--every 1e-15 does not end"
+# a descent's failure time does not depend on its length
+FF='[[100 degC, 1.0], [300 degC, 0.05]]'
+for d in 30km 30000km; do
+	expect_usage "descent fails at 56 s ($d)" "at t = 56 s" thermal vehicles/mining-truck.yaml --set "brakes.front.thermal.fade=$FF" \
+		--set "brakes.rear.thermal.fade=$FF" --descent --speed 30km/h --grade -10% --no-retarder --distance $d
+done
+# a final speed below the terminal speed is an error that says so
+expect_usage "unreachable v2" "cannot slow to 0.00 km/h" thermal $SU --set 'aero={drag_coefficient: 0.3, frontal_area: 2 m^2}' \
+	--speed 200km/h --force 1000N --grade -10%
+# a gentle stop is not cut short
+run_json "gentle stop" "$T/gs.json" thermal $TPC --speed 10km/h --decel 0.0001 --every 10000
+jcheck "gentle stop" "$T/gs.json" applications.0.duration 27777.7777778 1e-5
+# a stiff brake (a tiny rotor radiating) is integrated, never nulls: its heat balances
+run_json "stiff brake" "$T/sb.json" thermal $TPC --speed 100km/h --decel 5 \
+	--set 'brakes.front.thermal={rotor: {mass: 1e-6 kg, specific_heat: 460 J/kg/K}, radiation: {emissivity: 1, area: 1 m^2}}'
+awk -v q="$($JGET "$T/sb.json" axles.0.heat)" -v s="$($JGET "$T/sb.json" axles.0.heat_stored)" \
+	-v r="$($JGET "$T/sb.json" axles.0.heat_radiated)" 'BEGIN { e = q - s - r; if (e < 0) e = -e; exit !(q > 0 && e <= 1e-6 * q) }' &&
+	ok || bad "stiff brake heat balance"
+# --allow-over-limit computes a pressure beyond the supply (SPEC 4.13)
+run_json "thermal over limit allowed" "$T/ol.json" thermal vehicles/mining-truck.yaml --speed 40km/h --pressure 900kPa --allow-over-limit
+jcheck "over limit pressure" "$T/ol.json" applications.0.pressure 900000 0
+# show: the same columns on every axle row when only some have the keys
+bc show vehicles/gillespie-car.yaml --set 'brakes.rear.thermal={rotor: {mass: 6 kg, specific_heat: 460 J/kg/K}}' -f csv |
+	sed -n '1,3p' | awk -F, '{ print NF }' | uniq | wc -l | grep -qx 1 && ok || bad "show CSV rows of unequal width"
+# check's hot pressure and pedal force are taken
+run_json "check hot pressure" "$T/chp.json" check $SU --standard ece-r13-type1 --category N1 --max-speed 160km/h --hot-stop 80km/h --hot-pressure 3MPa
+jcheck "check hot pressure" "$T/chp.json" tests.0.hot_stop.pressure 3000000 0
+run_json "check M1 with options" "$T/chm.json" check $SU --standard ece-r13-type1 --category M1 --hot-pressure 3MPa
+jstr "check M1 with options" "$T/chm.json" applicable false
+expect_usage "check two hot controls" "give one of --hot-pressure and --hot-pedal-force" check $SU --standard ece-r13-type1 \
+	--category N1 --max-speed 160km/h --hot-stop 80km/h --hot-pressure 3MPa --hot-pedal-force 200N
 # check --standard ece-r13-type1
 run_json "check type1" "$T/ck.json" check $SU --standard ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
 jstr "check type1 test" "$T/ck.json" tests.0.name hot-vs-type0
