@@ -454,9 +454,10 @@ static int make_plan(struct bc_cli *c, struct thermal_args *a, struct plan *pl, 
 			bc_err_set(&c->e, "thermal --descent needs one of --distance and --time");
 			return -1;
 		}
-		if (a->ctrl_opt || seen(a, O_STOPS) || seen(a, O_CYCLE) || seen(a, O_HOLD)) {
+		if (a->ctrl_opt || seen(a, O_STOPS) || seen(a, O_CYCLE) || seen(a, O_HOLD) || seen(a, O_INTERVAL) ||
+		    seen(a, O_COOLING) || seen(a, O_T_END) || seen(a, O_FINAL)) {
 			bc_err_set(&c->e, "thermal --descent holds its speed: no --decel, --force, --pressure, --pedal-force, "
-				   "--stops, --cycle or --hold");
+				   "--stops, --interval, --cooling-speed, --cycle, --hold, --final-speed or --t-end");
 			return -1;
 		}
 		if ((seen(a, O_DISTANCE) && !(a->distance > 0)) || (seen(a, O_TIME) && !(a->time > 0))) {
@@ -470,9 +471,9 @@ static int make_plan(struct bc_cli *c, struct thermal_args *a, struct plan *pl, 
 		return 0;
 	}
 	if (seen(a, O_CYCLE)) {
-		if (a->ctrl_opt || seen(a, O_STOPS) || seen(a, O_SPEED) || seen(a, O_FINAL)) {
-			bc_err_set(&c->e, "--cycle gives the speeds and controls: no --speed, --final-speed, --stops or "
-				   "--decel/--force/--pressure/--pedal-force");
+		if (a->ctrl_opt || seen(a, O_STOPS) || seen(a, O_SPEED) || seen(a, O_FINAL) || seen(a, O_INTERVAL)) {
+			bc_err_set(&c->e, "--cycle gives the times, speeds and controls: no --speed, --final-speed, --stops, "
+				   "--interval or --decel/--force/--pressure/--pedal-force");
 			return -1;
 		}
 		if (read_cycle(c, a->cycle, apps, &pl->napps, &pl->ctrl))
