@@ -26,7 +26,10 @@ enum bc_param_id {
 	/* SPEC 4.17: the balance bar's share and bores, the downforce's split,
 	 * value and the drag height */
 	BC_P_BAR_SHARE, BC_P_BAR_FRONT_MC, BC_P_BAR_REAR_MC, BC_P_AERO_BALANCE, BC_P_DOWNFORCE, BC_P_DRAG_HEIGHT,
-	BC_P_FRICTION_SENS
+	BC_P_FRICTION_SENS,
+	/* SPEC 4.16: a brake's thermal keys (index the axle); no Monte Carlo
+	 * command reads them yet, so they move nothing it reports */
+	BC_P_TH_MASS, BC_P_TH_C, BC_P_TH_GAMMA, BC_P_TH_HA, BC_P_TH_EMISSIVITY
 };
 enum bc_dist { BC_DIST_NORMAL = 0, BC_DIST_UNIFORM };
 struct bc_tolerance {

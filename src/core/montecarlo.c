@@ -129,6 +129,11 @@ static double *param_ptr(struct bc_vehicle *v, struct bc_load *loads, double *fr
 	case BC_P_DOWNFORCE: return &v->aero.df_value;
 	case BC_P_DRAG_HEIGHT: return &v->aero.drag_height_m;
 	case BC_P_FRICTION_SENS: return &v->friction.sensitivity;
+	case BC_P_TH_MASS: return &v->thermal[i >= 0 && i < v->naxles ? i : 0].mass_kg;
+	case BC_P_TH_C: return &v->thermal[i >= 0 && i < v->naxles ? i : 0].specific_heat;
+	case BC_P_TH_GAMMA: return &v->thermal[i >= 0 && i < v->naxles ? i : 0].heat_partition;
+	case BC_P_TH_HA: return &v->thermal[i >= 0 && i < v->naxles ? i : 0].hA_w_per_k;
+	case BC_P_TH_EMISSIVITY: return &v->thermal[i >= 0 && i < v->naxles ? i : 0].emissivity;
 	}
 	return &v->wheelbase_m;
 }
@@ -136,6 +141,12 @@ static double *param_ptr(struct bc_vehicle *v, struct bc_load *loads, double *fr
 static bool param_is_axle(enum bc_param_id p)
 {
 	return p >= BC_P_GAIN && p <= BC_P_SHOE_MU;
+}
+
+/* A brake's thermal key (SPEC 4.16): indexed by the axle, nothing derived. */
+static bool param_is_thermal(enum bc_param_id p)
+{
+	return p >= BC_P_TH_MASS && p <= BC_P_TH_EMISSIVITY;
 }
 
 static bool param_is_load(enum bc_param_id p)
@@ -155,7 +166,8 @@ double bc_mc_nominal(const struct bc_mc_model *m, const struct bc_tolerance *t)
 	if (t->param == BC_P_TIRE_RADIUS && t->index < 0)
 		return v.axle[BC_FRONT].tire_radius_m;
 	if (t->index >= (t->param == BC_P_UNIT_CG ? (int)n * BC_MAX_UNITS : (int)n) &&
-	    !(param_is_axle(t->param) || t->param == BC_P_TIRE_RADIUS || t->param == BC_P_LOAD_TRANSFER))
+	    !(param_is_axle(t->param) || param_is_thermal(t->param) || t->param == BC_P_TIRE_RADIUS ||
+	      t->param == BC_P_LOAD_TRANSFER))
 		return BC_NAN;
 	return *param_ptr(&v, loads, fraction, t->param, t->index);
 }
@@ -168,7 +180,8 @@ enum bc_status bc_mc_model_check(const struct bc_mc_model *m)
 		return BC_EINVAL;
 	for (k = 0; k < m->ntol; k++) {
 		const struct bc_tolerance *t = &m->tol[k];
-		int lim = param_is_axle(t->param) || t->param == BC_P_TIRE_RADIUS || t->param == BC_P_LOAD_TRANSFER
+		int lim = param_is_axle(t->param) || param_is_thermal(t->param) || t->param == BC_P_TIRE_RADIUS ||
+					  t->param == BC_P_LOAD_TRANSFER
 				  ? m->v->naxles
 			: t->param == BC_P_UNIT_CG ? (int)m->v->nloads * BC_MAX_UNITS
 			: param_is_load(t->param) && t->param != BC_P_WHEELBASE ? (int)m->v->nloads : 1;

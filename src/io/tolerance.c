@@ -74,9 +74,18 @@ const char bc_tolerance_paths[] =
 	"brakes.AXLE.shoes.{actuation_arm|normal_arm|friction_arm|lining_friction}, "
 	"proportioning.{knee|slope|cut_in}, aero.{balance|drag_height|downforce_coefficient|downforce_factor}, "
 	"aero.downforce.force, friction.load.sensitivity, hydraulics.balance_bar.{front_share|front_master_cylinder_diameter|"
-	"rear_master_cylinder_diameter}; in the axles form axles.NAME.brakes.{...} and "
+	"rear_master_cylinder_diameter}, brakes.AXLE.thermal.{rotor.mass|rotor.specific_heat|heat_partition|convection.hA|"
+	"radiation.emissivity}; in the axles form axles.NAME.brakes.{...} and "
 	"axles.NAME.brakes.shoes.{...} as brakes.AXLE, axles.NAME.tire_radius, groups.NAME.load_transfer; in a "
 	"combination the same under units.UNIT. and loads.NAME.UNIT.cg_height";
+/* SPEC 4.16: a brake spec's thermal keys, brakes.AXLE.thermal.... */
+static const struct tol_key thermal_keys[] = {
+	{ "rotor.mass", BC_P_TH_MASS, &BC_DIM_MASS, BC_QF_WEIGHT_AS_MASS, POS_, 1 },
+	{ "rotor.specific_heat", BC_P_TH_C, &BC_DIM_SPECIFIC_HEAT, 0, POS_, 1 },
+	{ "heat_partition", BC_P_TH_GAMMA, &BC_DIM_NONE, 0, 0, 1, true, false, 1 },
+	{ "convection.hA", BC_P_TH_HA, &BC_DIM_CONDUCTANCE, 0, POS_, 1 },
+	{ "radiation.emissivity", BC_P_TH_EMISSIVITY, &BC_DIM_NONE, 0, 0, 1, false, false, 1 },
+};
 static const struct tol_key transfer_key = { "load_transfer", BC_P_LOAD_TRANSFER, &BC_DIM_NONE, 0, -1, 1, true, true, 1 };
 static const struct tol_key axle_radius_key = { "tire_radius", BC_P_TIRE_RADIUS, &BC_DIM_LENGTH, 0, POS_, 1 };
 static const struct tol_key unit_cg_key = { "cg_height", BC_P_UNIT_CG, &BC_DIM_LENGTH, 0, POS_, 1 };
@@ -102,6 +111,20 @@ static const struct tol_key *find_key(const struct tol_key *k, size_t n, const c
 		if (strcmp(k[i].key, name) == 0)
 			return &k[i];
 	return NULL;
+}
+
+/* A thermal key from the path's parts after 'thermal' (rotor.mass, ...). */
+static const struct tol_key *thermal_key(char *const *part, int n)
+{
+	char buf[64];
+
+	if (n == 1)
+		snprintf(buf, sizeof buf, "%s", part[0]);
+	else if (n == 2)
+		snprintf(buf, sizeof buf, "%s.%s", part[0], part[1]);
+	else
+		return NULL;
+	return find_key(thermal_keys, N(thermal_keys), buf);
 }
 
 /* Path -> key, index and its node in the tree (NULL when the file lacks it). */
@@ -216,6 +239,8 @@ static int resolve_path(const struct bc_vehicle_doc *d, const char *path, const 
 		}
 		if (np == 3 && strcmp(part[2], "tire_radius") == 0)
 			*key = &axle_radius_key;
+		else if (np >= 5 && strcmp(part[2], "brakes") == 0 && strcmp(part[3], "thermal") == 0)
+			*key = thermal_key(part + 4, np - 4);
 		else if ((np == 4 || (np == 5 && strcmp(part[3], "shoes") == 0)) && strcmp(part[2], "brakes") == 0)
 			*key = np == 4 ? find_key(axle_keys, N(axle_keys), part[3]) : find_key(shoe_keys, N(shoe_keys), part[4]);
 		first = 2; /* the brake keys' tree walk starts at the axle's map */
@@ -241,6 +266,10 @@ static int resolve_path(const struct bc_vehicle_doc *d, const char *path, const 
 		}
 		*index = lead;
 		*key = &transfer_key;
+	} else if (np >= 4 && strcmp(part[0], "brakes") == 0 && strcmp(part[2], "thermal") == 0 &&
+		   (strcmp(part[1], "front") == 0 || strcmp(part[1], "rear") == 0)) {
+		*index = strcmp(part[1], "front") == 0 ? BC_FRONT : BC_REAR;
+		*key = thermal_key(part + 3, np - 3);
 	} else if ((np == 3 || (np == 4 && strcmp(part[2], "shoes") == 0)) && strcmp(part[0], "brakes") == 0 &&
 		   (strcmp(part[1], "front") == 0 || strcmp(part[1], "rear") == 0)) {
 		*index = strcmp(part[1], "front") == 0 ? BC_FRONT : BC_REAR;

@@ -2314,6 +2314,14 @@ run_json "check M1 with options" "$T/chm.json" check $SU --standard ece-r13-type
 jstr "check M1 with options" "$T/chm.json" applicable false
 expect_usage "check two hot controls" "give one of --hot-pressure and --hot-pedal-force" check $SU --standard ece-r13-type1 \
 	--category N1 --max-speed 160km/h --hot-stop 80km/h --hot-pressure 3MPa --hot-pedal-force 200N
+# the thermal keys are tolerance paths (nothing a Monte Carlo command reports moves)
+run_json "thermal tolerance" "$T/tt1.json" efficiency $SU --vs-mu --monte-carlo 1000 \
+	--tolerance brakes.front.thermal.rotor.mass=sigma:5% --tolerance brakes.rear.thermal.rotor.specific_heat=range:10J/kg/K
+run_json "no tolerance" "$T/tt0.json" efficiency $SU --vs-mu --monte-carlo 1000
+jcheck "thermal tolerance moves nothing" "$T/tt1.json" rows.5.efficiency_p50 \
+	"$($JGET "$T/tt0.json" rows.5.efficiency_p50)" 0
+expect_usage "thermal tolerance no key" "the vehicle file has no such key" efficiency $SU --vs-mu --monte-carlo 10 \
+	--tolerance brakes.rear.thermal.heat_partition=range:0.05
 # check --standard ece-r13-type1
 run_json "check type1" "$T/ck.json" check $SU --standard ece-r13-type1 --category M2 --max-speed 100km/h --hot-stop 80km/h
 jstr "check type1 test" "$T/ck.json" tests.0.name hot-vs-type0
