@@ -301,6 +301,17 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 			bc_out_table_only(row);
 		}
 	}
+	{
+		/* SPEC 4.18: the file's sources and its leading comment, JSON only
+		 * until 4.18's output changes move the tables */
+		struct bc_onode *src = bc_out_arr(d, r, "source", "Sources");
+
+		bc_out_json_only(r);
+		for (i = 0; i < c->vdoc.nsource; i++)
+			bc_out_str(d, src, NULL, NULL, c->vdoc.source[i]);
+		bc_out_str(d, r, "header_comment", "File comment", c->vdoc.header_comment);
+		bc_out_json_only(r);
+	}
 	if (bc_ytree_get(c->vdoc.tree, "ambient_temperature"))
 		bc_out_num(d, r, "ambient_temperature", "Ambient temperature", BC_Q_TEMP, 1, v->ambient_k);
 	if (v->category != BC_CAT_NONE)

@@ -65,8 +65,9 @@ int bc_ld_load_requirements(const struct bc_ynode *root, struct bc_vehicle_doc *
 /* review: {standards: [name, ...]} (names are checked by `check`). */
 int bc_ld_load_review(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
 {
-	static const char *const keys[] = { "standards", "speed", "grade" };
-	const struct bc_ynode *n, *l, *c;
+	static const char *const keys[] = { "standards", "speed", "grade", "stop_speeds", "booster" };
+	static const char *const bkeys[] = { "target_decel", "pedal_force" };
+	const struct bc_ynode *n, *l, *c, *b;
 
 	if (bc_ld_get_map(root, "review", &n, e))
 		return -1;
@@ -79,11 +80,40 @@ int bc_ld_load_review(const struct bc_ynode *root, struct bc_vehicle_doc *d, str
 	if (bc_ld_get_qty(n, "review", "speed", BC_DIM_SPEED, 0, R_POS, false, 0, &d->review_speed_mps, e) ||
 	    bc_ld_get_qty(n, "review", "grade", BC_DIM_NONE, BC_QF_GRADE, R_ANY, false, 0, &d->review_grade, e))
 		return -1;
-	l = bc_ytree_get(n, "standards");
-	if (!l) {
-		bc_err_at(e, &n->pos, "review: missing key 'standards'");
-		return -1;
+	/* SPEC 4.18: the report's stop speeds and booster target */
+	l = bc_ytree_get(n, "stop_speeds");
+	if (l) {
+		if (bc_ld_want_type(l, BC_Y_SEQ, "review.stop_speeds", e))
+			return -1;
+		if (!l->child || bc_ytree_count(l) > BC_MAX_REVIEW) {
+			bc_err_at(e, &l->pos, "review.stop_speeds: give 1 to %d speeds", BC_MAX_REVIEW);
+			return -1;
+		}
+		for (c = l->child; c; c = c->next) {
+			double *x = &d->review_stop_speeds_mps[d->nstop_speeds++];
+
+			if (bc_ld_item_qty(c, "review.stop_speeds", BC_DIM_SPEED, 0, x, e))
+				return -1;
+			if (!(*x > 0)) {
+				bc_err_at(e, &c->pos, "review.stop_speeds: a speed must be > 0 (got '%s')", c->value);
+				return -1;
+			}
+		}
 	}
+	if (bc_ld_get_map(n, "booster", &b, e))
+		return -1;
+	if (b) {
+		d->review_has_booster = true;
+		if (bc_ld_check_keys(b, "review.booster", bkeys, NKEYS(bkeys), e) ||
+		    bc_ld_get_qty(b, "review.booster", "target_decel", BC_DIM_ACCEL, 0, R_POS, true, 0,
+				  &d->review_booster_decel_mps2, e) ||
+		    bc_ld_get_qty(b, "review.booster", "pedal_force", BC_DIM_FORCE, 0, R_POS, true, 0,
+				  &d->review_booster_pedal_n, e))
+			return -1;
+	}
+	l = bc_ytree_get(n, "standards");
+	if (!l)
+		return 0; /* a review without standards: check asks for --standard */
 	if (bc_ld_want_type(l, BC_Y_SEQ, "standards", e))
 		return -1;
 	if (bc_ytree_count(l) > BC_MAX_REVIEW) {
@@ -100,6 +130,36 @@ int bc_ld_load_review(const struct bc_ynode *root, struct bc_vehicle_doc *d, str
 	return 0;
 }
 
+
+/* source: a string or a list of strings, the file's bibliographic sources
+ * (SPEC 4.18). */
+int bc_ld_load_source(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)
+{
+	const struct bc_ynode *n = bc_ytree_get(root, "source"), *c;
+
+	if (!n)
+		return 0;
+	if (n->type == BC_Y_SCALAR) {
+		d->source[d->nsource++] = n->value;
+		return 0;
+	}
+	if (n->type != BC_Y_SEQ) {
+		bc_err_at(e, &n->pos, "source: expected a string or a list of strings, got %s", bc_ytree_type_name(n->type));
+		return -1;
+	}
+	if (bc_ytree_count(n) > BC_MAX_SOURCES) {
+		bc_err_at(e, &n->pos, "source: at most %d entries", BC_MAX_SOURCES);
+		return -1;
+	}
+	for (c = n->child; c; c = c->next) {
+		if (c->type != BC_Y_SCALAR) {
+			bc_err_at(e, &c->pos, "source: each entry is a string, got %s", bc_ytree_type_name(c->type));
+			return -1;
+		}
+		d->source[d->nsource++] = c->value;
+	}
+	return 0;
+}
 
 /* lockup_risk: {demand: SPEC, road_mu: SPEC}, read by efficiency --lockup-risk. */
 int bc_ld_load_lockup_risk(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e)

@@ -52,8 +52,8 @@ static int load_fade(const struct bc_ynode *n, const char *ctx, struct bc_therma
 			bc_err_at(e, &row->pos, "%s: each row is [temperature, value]", ctx);
 			return -1;
 		}
-		if (bc_ld_node_qty(a, BC_DIM_TEMPERATURE, 0, &th->fade_t_k[k], e) ||
-		    bc_ld_node_qty(b, BC_DIM_NONE, 0, &th->fade_v[k], e))
+		if (bc_ld_item_qty(a, ctx, BC_DIM_TEMPERATURE, 0, &th->fade_t_k[k], e) ||
+		    bc_ld_item_qty(b, ctx, BC_DIM_NONE, 0, &th->fade_v[k], e))
 			return -1;
 		if (!(th->fade_v[k] > 0)) {
 			bc_err_at(e, &b->pos, "%s: a value must be > 0 (got '%s')", ctx, b->value);

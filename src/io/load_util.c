@@ -21,10 +21,14 @@ int bc_ld_want_type(const struct bc_ynode *n, enum bc_ytype t, const char *what,
 int bc_ld_check_keys(const struct bc_ynode *map, const char *ctx, const char *const *keys, size_t nk,
 		     struct bc_err *e)
 {
-	unsigned char seen[32] = { 0 };
+	unsigned char seen[64] = { 0 };
 	const struct bc_ynode *c;
 	size_t i;
 
+	if (nk > sizeof seen) {
+		bc_err_at(e, &map->pos, "%s: internal error: too many keys to check", ctx);
+		return -1;
+	}
 	for (c = map->child; c; c = c->next) {
 		for (i = 0; i < nk; i++)
 			if (strcmp(c->key, keys[i]) == 0)
@@ -56,12 +60,18 @@ int bc_ld_scalar_of(const struct bc_ynode *n, struct bc_err *e)
 int bc_ld_node_qty(const struct bc_ynode *n, struct bc_dim dim, unsigned flags, double *out,
 		   struct bc_err *e)
 {
+	return bc_ld_item_qty(n, n->key ? n->key : "value", dim, flags, out, e);
+}
+
+int bc_ld_item_qty(const struct bc_ynode *n, const char *ctx, struct bc_dim dim, unsigned flags, double *out,
+		   struct bc_err *e)
+{
 	char why[256];
 
 	if (bc_ld_scalar_of(n, e))
 		return -1;
 	if (bc_quantity_parse(n->value, dim, flags, out, why, sizeof why) != 0) {
-		bc_err_at(e, &n->pos, "%s: %s", n->key ? n->key : "value", why);
+		bc_err_at(e, &n->pos, "%s: %s", ctx, why);
 		return -1;
 	}
 	return 0;

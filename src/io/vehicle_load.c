@@ -17,7 +17,7 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 					    "requirements", "wet_road_valve", "retarder", "review",
 					    "tolerances", "wheel_inertia", "tyres", "tyre", "ebd", "abs",
 					    "lockup_risk", "air_system", "axles", "groups", "units",
-					    "ambient_temperature", "category", "max_speed" };
+					    "ambient_temperature", "category", "max_speed", "source" };
 	const struct bc_ynode *root = d->tree, *ver, *nm, *p;
 	struct bc_vehicle *v = &d->v;
 
@@ -67,7 +67,8 @@ static int load_tree(struct bc_vehicle_doc *d, struct bc_err *e)
 	    bc_ld_load_response(root, d, e) || bc_ld_load_requirements(root, d, e) || bc_ld_load_retarder(root, d, e) ||
 	    bc_ld_load_review(root, d, e) || bc_ld_load_sim(root, d, e) || bc_ld_load_lockup_risk(root, d, e) ||
 	    (d->axles_form && bc_ld_load_axle_extras(root, d, e)) ||
-	    bc_ld_load_air(root, d, e) || bc_ld_check_chambers(root, d, e) || bc_ld_load_thermal(root, d, e))
+	    bc_ld_load_air(root, d, e) || bc_ld_check_chambers(root, d, e) || bc_ld_load_thermal(root, d, e) ||
+	    bc_ld_load_source(root, d, e))
 		return -1;
 	if (v->friction.has_load && bc_ld_check_peak_load(root, d, e))
 		return -1;
@@ -162,7 +163,43 @@ void bc_vehicle_doc_release(struct bc_vehicle_doc *d)
 	bc_ytree_free(d->tree);
 	bc_ytree_free(d->extra_tree);
 	free(d->origin);
+	free(d->header_comment);
 	memset(d, 0, sizeof *d);
+}
+
+/* The file's leading comment block (SPEC 4.18): its '#' lines before the
+ * first other line, each without '#' and one following space, joined by
+ * newlines; NULL without one. -1 when out of memory. */
+static int header_comment(const char *buf, size_t len, char **out)
+{
+	size_t i = 0, n = 0;
+	char *s;
+
+	*out = NULL;
+	s = malloc(len + 1);
+	if (!s)
+		return -1;
+	while (i < len && buf[i] == '#') {
+		size_t j = i + 1;
+
+		if (j < len && buf[j] == ' ')
+			j++;
+		if (n)
+			s[n++] = '\n';
+		while (j < len && buf[j] != '\n' && buf[j] != '\r')
+			s[n++] = buf[j++];
+		while (j < len && (buf[j] == '\r' || buf[j] == '\n'))
+			if (buf[j++] == '\n')
+				break;
+		i = j;
+	}
+	if (!n && !(i > 0)) {
+		free(s);
+		return 0;
+	}
+	s[n] = '\0';
+	*out = s;
+	return 0;
 }
 
 int bc_vehicle_load_buffer(const char *buf, size_t len, const char *origin,
@@ -192,6 +229,10 @@ int bc_vehicle_load_buffer(const char *buf, size_t len, const char *origin,
 	}
 	if (load_tree(d, e) || bc_tolerances_load(d, e))
 		goto fail;
+	if (header_comment(buf, len, &d->header_comment)) {
+		bc_err_set(e, "out of memory");
+		goto fail;
+	}
 	return 0;
 fail:
 	bc_vehicle_doc_release(d);

@@ -20,6 +20,7 @@ struct bc_retarder_spec {
 	struct bc_pos pos;  /* of the value, for errors */
 };
 
+#define BC_MAX_SOURCES 16
 /* review: {standards: [...]}: the standards that apply to this vehicle. */
 #define BC_MAX_REVIEW 16
 struct bc_review_std {
@@ -60,6 +61,16 @@ struct bc_vehicle_doc {
 	bool has_wheel_inertia, has_tyre;
 	const char *risk_demand, *risk_road_mu; /* lockup_risk: the file's distributions */
 	struct bc_pos risk_demand_pos, risk_road_mu_pos;
+	/* SPEC 4.18: the file's bibliographic sources, its leading comment block
+	 * (the lines without '# '; NULL without one), and the design review's
+	 * stop speeds and booster target */
+	const char *source[BC_MAX_SOURCES];
+	size_t nsource;
+	char *header_comment;
+	double review_stop_speeds_mps[BC_MAX_REVIEW];
+	size_t nstop_speeds;
+	bool review_has_booster;
+	double review_booster_decel_mps2, review_booster_pedal_n;
 };
 
 /* Load a file (or buffer) and apply `--set KEY=VALUE` overrides before

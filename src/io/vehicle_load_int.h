@@ -16,6 +16,9 @@ int bc_ld_check_keys(const struct bc_ynode *map, const char *ctx, const char *co
 int bc_ld_scalar_of(const struct bc_ynode *n, struct bc_err *e);
 int bc_ld_node_qty(const struct bc_ynode *n, struct bc_dim dim, unsigned flags, double *out,
 		   struct bc_err *e);
+/* The same for a list's item (no key of its own): ctx names it in messages. */
+int bc_ld_item_qty(const struct bc_ynode *n, const char *ctx, struct bc_dim dim, unsigned flags, double *out,
+		   struct bc_err *e);
 int bc_ld_check_range(const struct bc_ynode *n, double x, enum range r, struct bc_err *e);
 int bc_ld_get_qty(const struct bc_ynode *map, const char *ctx, const char *key, struct bc_dim dim,
 		  unsigned flags, enum range r, bool required, double dflt, double *out,
@@ -57,6 +60,7 @@ const struct bc_ynode *bc_ld_axle_map(const struct bc_ynode *root, const struct 
 int bc_ld_load_unit_loads(const struct bc_ynode *n, const char *ctx, const struct bc_vehicle_doc *d, struct bc_load *ld,
 			  struct bc_err *e);
 int bc_ld_load_axle_extras(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
+int bc_ld_load_source(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_thermal(const struct bc_ynode *root, struct bc_vehicle_doc *d, struct bc_err *e);
 int bc_ld_load_one_tyre(const struct bc_ynode *n, const char *ctx, struct bc_tyre *t, struct bc_err *e);
 

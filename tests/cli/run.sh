@@ -2394,5 +2394,18 @@ run_json "stop mu" "$T/smu.json" stop $GC --speed 100km/h --mu 0.81
 jcheck "stop mu" "$T/smu.json" mu 0.81 0
 run_json "stop mu null" "$T/smn.json" stop $GC --speed 100km/h --decel 0.5g
 jstr "stop mu null" "$T/smn.json" mu null
+# show's source and header_comment (SPEC 4.18), JSON only
+run_json "show source" "$T/ssrc.json" show $GC --set 'source=[Gillespie 1992, SAE R-114]'
+jstr "show source 1" "$T/ssrc.json" source.1 "SAE R-114"
+$JGET "$T/ssrc.json" header_comment | grep -qF 'Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 3, braking-efficiency\nexample' &&
+	ok || bad "header_comment: $($JGET "$T/ssrc.json" header_comment | cut -c1-80)"
+run_json "show no source" "$T/ssrc0.json" show tests/cli/data/thermal-pcbrake.yaml
+jstr "show no source" "$T/ssrc0.json" source "[]"
+run_json "show one-string source" "$T/ssrc1.json" show $GC --set 'source=Gillespie 1992'
+jstr "show one-string source" "$T/ssrc1.json" source.0 "Gillespie 1992"
+grep -v '^#' tests/cli/data/thermal-pcbrake.yaml >"$T/nohc.yaml"
+run_json "no header comment" "$T/nohc.json" show "$T/nohc.yaml"
+jstr "no header comment" "$T/nohc.json" header_comment null
+run_json "review keys" "$T/rk.json" show $GC --set 'review={stop_speeds: [30 km/h, 60 mph], booster: {target_decel: 0.8 g, pedal_force: 290 N}}'
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
