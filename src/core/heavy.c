@@ -260,6 +260,8 @@ enum bc_status bc_axle_surface_limit(const struct bc_vehicle *v, const struct bc
 		else
 			break;
 	}
+	if (it == 4 * n + 4)
+		return BC_ENOROOT; /* the active set cycles (a strongly coupled combination): no consistent lock set */
 	for (j = 0; j < n; j++) {
 		if (!isfinite(force_n[j]))
 			return BC_ENOROOT;

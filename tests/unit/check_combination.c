@@ -406,6 +406,30 @@ START_TEST(circuit_failure_surface_limit)
 }
 END_TEST
 
+START_TEST(state_forces_never_above_a_lock_limit)
+{
+	/* tests/fuzz/regress/vehicle/drawbar-state-lock-cycle.yaml: the active
+	 * set cycled and its last iterate came back, the steer axle 7 % over
+	 * its lock limit; a result is now within every limit, or none */
+	static struct bc_vehicle_doc d;
+	struct bc_state_forces sf;
+	struct bc_err e;
+	double n[BC_MAX_AXLES];
+	int j;
+	enum bc_status st;
+
+	ck_assert_msg(bc_vehicle_load_file("tests/fuzz/regress/vehicle/drawbar-state-lock-cycle.yaml", NULL, 0, &d, &e) == 0,
+		      "%s", e.msg);
+	st = bc_state_forces(&d.v, &d.v.loads[0], BC_STATE_FAIL_REAR, 5e5, 0.9, BC_INF, &sf);
+	if (st == BC_OK && bc_axle_loads(&d.v, &d.v.loads[0], sf.force_n, n, NULL) == BC_OK)
+		for (j = 0; j < d.v.naxles; j++)
+			ck_assert(sf.force_n[j] <= 0.9 * n[j] * (1 + 1e-9) + 1e-6);
+	else
+		ck_assert_int_eq(st, BC_ENOROOT);
+	bc_vehicle_doc_release(&d);
+}
+END_TEST
+
 static Suite *combination_suite(void)
 {
 	Suite *s = suite_create("combination");
@@ -421,6 +445,7 @@ static Suite *combination_suite(void)
 	tcase_add_test(t, fmvss121_limits_and_control_trailer);
 	tcase_add_test(t, fig_3_12_shape);
 	tcase_add_test(t, circuit_failure_surface_limit);
+	tcase_add_test(t, state_forces_never_above_a_lock_limit);
 	suite_add_tcase(s, t);
 	return s;
 }
