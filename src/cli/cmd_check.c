@@ -401,13 +401,7 @@ static int run_standard(struct bc_cli *c, const struct bc_standard *s, const str
 						 &in.hot_pressure_pa)) {
 			return -1;
 		}
-		memset(&th, 0, sizeof th);
-		th.ambient_k = v->ambient_k;
-		for (k = 0; k < (size_t)v->naxles; k++) {
-			th.initial_k[k] = v->ambient_k;
-			th.resp[k] = v->axle[k].response;
-		}
-		th.fade = th.aero = th.rolling = true;
+		bc_th_opts_default(&th, v, c->load); /* (the laden load is set per test) */
 		if (bc_cli_pressure_limit(c, "check --standard ece-r13-type1", 0, &th.p_max_pa, &by))
 			return -1;
 		if (isfinite(in.hot_pressure_pa) &&

@@ -423,11 +423,9 @@ static void stop_temperatures(struct bc_cli *c, const struct stop_args *a, const
 	ap->has_temp = false;
 	if (!bc_vehicle_has_thermal(v) || a->surface_at_speed || !(in->brake_force_n > 0) || !(a->speed > a->final_speed))
 		return;
-	memset(&o, 0, sizeof o);
-	o.ld = c->load;
-	o.ambient_k = v->ambient_k;
+	bc_th_opts_default(&o, v, c->load);
+	o.fade = false; /* stop's forces: no fade or slip */
 	for (j = 0; j < v->naxles; j++) {
-		o.initial_k[j] = v->ambient_k;
 		o.resp[j] = in->resp[j];
 		o.share[j] = in->share[j];
 	}

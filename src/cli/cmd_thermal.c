@@ -684,12 +684,12 @@ int cmd_thermal(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--hot-pressure and --hot-pedal-force must be > 0");
 		goto out;
 	}
-	/* the run's options */
-	o.ld = c->load;
-	o.ambient_k = seen(&a, O_AMBIENT) ? a.ambient : v->ambient_k;
+	/* the run's options: the vehicle's, then these */
+	bc_th_opts_default(&o, v, c->load);
+	if (seen(&a, O_AMBIENT))
+		o.ambient_k = a.ambient;
 	for (j = 0; j < v->naxles; j++) {
 		o.initial_k[j] = seen(&a, O_INIT_T) ? a.initial : o.ambient_k;
-		o.resp[j] = v->axle[j].response;
 		if (seen(&a, O_CLEARANCE))
 			o.resp[j].clearance_s = a.clearance;
 		if (seen(&a, O_RISE))

@@ -123,6 +123,10 @@ struct bc_th_run {
 	bool stiff;                   /* a step could not meet the tolerance (BC_ENOROOT) */
 };
 
+/* The options a run starts from: load ld, the vehicle's ambient temperature
+ * and every brake at it, each axle's file response, fade, drag and rolling
+ * on, no grade, slip, gear, limit or rows. */
+void bc_th_opts_default(struct bc_th_opts *o, const struct bc_vehicle *v, const struct bc_load *ld);
 /* Start a run at t = 0, at rest with the initial temperatures. BC_EINVAL
  * for a bad option (slip, an initial temperature <= 0). */
 enum bc_status bc_th_init(struct bc_th_run *r, const struct bc_vehicle *v, const struct bc_th_opts *o);

@@ -288,6 +288,21 @@ static void deriv(const void *ctx, double t, const double *x, double *dx)
 	}
 }
 
+void bc_th_opts_default(struct bc_th_opts *o, const struct bc_vehicle *v, const struct bc_load *ld)
+{
+	int j;
+
+	memset(o, 0, sizeof *o);
+	o->ld = ld;
+	o->ambient_k = v->ambient_k;
+	for (j = 0; j < v->naxles && j < BC_MAX_AXLES; j++) {
+		o->initial_k[j] = v->ambient_k;
+		o->resp[j] = v->axle[j].response;
+	}
+	o->fade = o->aero = o->rolling = true;
+	o->p_max_pa = BC_INF;
+}
+
 enum bc_status bc_th_init(struct bc_th_run *r, const struct bc_vehicle *v, const struct bc_th_opts *o)
 {
 	struct bc_curve cv;
