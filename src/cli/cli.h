@@ -37,6 +37,9 @@ struct bc_cli {
 	const char *cmd_name;  /* the subcommand ("diagram", ...) */
 	const char *output;    /* -o FILE (SPEC 4.18): NULL or "-" for stdout */
 	bool fmt_given;        /* -f was given: it wins over -o's extension */
+	bool output_ext_fmt;   /* the format came from -o FILE's extension */
+	const char *table;     /* --table NAME (SPEC 4.18) */
+	bool capture;          /* a report's part: its document is kept, not written */
 };
 
 /* A subcommand option: long name, whether it takes a value, and an id. */
@@ -159,10 +162,27 @@ int bc_cli_wet_road(struct bc_cli *c, const char *cmd);
  * written in place. NULL or "-" is c->out. 0, or -1 with c->e set and path
  * as it was. */
 int bc_cli_write_file(struct bc_cli *c, const char *path, const char *buf, size_t len);
+/* Build SPEC 4.14's per-axle arrays: for JSON, and for CSV's column groups
+ * in a file of the axles form (SPEC 4.18). */
+#define bc_cli_axle_groups(c) ((c)->fmt == BC_FMT_JSON || ((c)->fmt == BC_FMT_CSV && (c)->doc.axle_groups))
 /* Steps of a sweep: i*step for i = from..n with the last <= max (1e-9 slack). */
 long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
-/* The i-th value of a sweep of that step, i/(1/step) when 1/step is whole. */
+/* The i-th value of a sweep of that step: i times the decimal it prints as
+ * (SPEC 4.18). */
 double bc_cli_step_value(long i, double step);
+/* The decimal a double prints as (shortest round trip), SI factor 1. */
+void bc_cli_dec_of(double x, struct bc_qdec *dec);
+/* A quantity option with its decimal as written (a grid's step). */
+int bc_cli_qty_dec(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
+		   double *out, struct bc_qdec *dec);
+/* SPEC 4.18's grid of a dimensional sweep from one step: without a step,
+ * the round step in the -u system's display unit of q (the smallest {1, 2,
+ * 2.5, 5} 10^k at least R/20, R the end if given, else r_si); the rows: to a
+ * given end, else the smallest whole number of steps at or beyond r_si with
+ * none beyond cap_si (infinite: none). Sets the document's grid unit; the
+ * number of rows, or -1 with c->e set. */
+long bc_cli_grid(struct bc_cli *c, enum bc_qty q, double r_si, double cap_si, bool step_given, bool end_given,
+		 double end_si, struct bc_qdec *step, const char *what);
 
 /* cli_speed.c: the load at --speed V (SPEC 4.17), or -1 with c->e set;
  * the aero terms at that speed as an object "aero" of o (JSON only unless
@@ -185,6 +205,18 @@ int bc_cli_pedal_pressure(struct bc_cli *c, const char *what, const char *opt, d
 /* --mu 0.3,0.81: values in [1e-6, 10] appended to mu[*n], at most max. */
 int bc_cli_mu_list(struct bc_cli *c, const char *arg, double *mu, size_t max, size_t *n);
 int bc_main(int argc, char **argv, FILE *out, FILE *err);
+/* A subcommand run in the process (the report's parts): its document and
+ * vehicle, freed by bc_capture_free; raw when it wrote its own output (SVG)
+ * to out. */
+struct bc_capture {
+	struct bc_doc doc;
+	struct bc_vehicle_doc vdoc;
+	bool have_vehicle, raw;
+};
+/* bc_main, with the document kept in *cap instead of written when cap is
+ * given (-o is then ignored: the caller writes). */
+int bc_run(int argc, char **argv, FILE *out, FILE *err, struct bc_capture *cap);
+void bc_capture_free(struct bc_capture *cap);
 
 /* Subcommands. */
 int cmd_show(struct bc_cli *c, int argc, char **argv);

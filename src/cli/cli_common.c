@@ -1,6 +1,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <getopt.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -9,12 +10,12 @@
 
 #include "cli.h"
 
-enum { G_FORMAT = 1000, G_UNITS, G_LOAD, G_SET, G_HELP, G_VERSION, G_OUTPUT };
+enum { G_FORMAT = 1000, G_UNITS, G_LOAD, G_SET, G_HELP, G_VERSION, G_OUTPUT, G_TABLE };
 
 static const struct bc_optdef global_opts[] = {
 	{ "format", 1, G_FORMAT }, { "units", 1, G_UNITS }, { "load", 1, G_LOAD },
 	{ "set", 1, G_SET },       { "help", 0, G_HELP },   { "version", 0, G_VERSION },
-	{ "output", 1, G_OUTPUT },
+	{ "output", 1, G_OUTPUT }, { "table", 1, G_TABLE },
 };
 
 const struct bc_optset bc_global_optset = BC_OPTSET(global_opts);
@@ -42,17 +43,28 @@ static int global_opt(struct bc_cli *c, int id, const char *arg)
 		}
 		c->output = arg;
 		return 0;
+	case G_TABLE:
+		if (!arg[0] || strlen(arg) >= BC_TABLE_NAME_MAX) {
+			bc_err_set(&c->e, "--table: give a table's dotted key path (or summary)");
+			return -1;
+		}
+		c->table = arg;
+		return 0;
 	case G_FORMAT:
 		c->fmt_given = true;
 		op.origin = "--format";
-		if (strcmp(arg, "table") == 0)
+		if (strcmp(arg, "auto") == 0)
+			c->fmt_given = false; /* as if not given: resolved after parsing */
+		else if (strcmp(arg, "table") == 0)
 			c->fmt = BC_FMT_TABLE;
 		else if (strcmp(arg, "csv") == 0)
 			c->fmt = BC_FMT_CSV;
 		else if (strcmp(arg, "json") == 0)
 			c->fmt = BC_FMT_JSON;
+		else if (strcmp(arg, "html") == 0)
+			c->fmt = BC_FMT_HTML;
 		else {
-			bc_err_at(&c->e, &op, "expected table, csv or json, got '%.40s'", arg);
+			bc_err_at(&c->e, &op, "expected auto, table, csv or json (report: html or json), got '%.40s'", arg);
 			return -1;
 		}
 		return 0;
@@ -141,9 +153,10 @@ static int output_format(struct bc_cli *c)
 		const char *ext;
 		int fmt; /* -1: SVG */
 	} exts[] = { { ".csv", BC_FMT_CSV }, { ".json", BC_FMT_JSON }, { ".txt", BC_FMT_TABLE },
-		     { ".table", BC_FMT_TABLE }, { ".svg", -1 } };
+		     { ".table", BC_FMT_TABLE }, { ".svg", -1 }, { ".html", BC_FMT_HTML } };
 	const char *dot;
 	bool svg_cmd = c->cmd_name && strcmp(c->cmd_name, "diagram") == 0;
+	bool report = c->cmd_name && strcmp(c->cmd_name, "report") == 0;
 	struct stat sb;
 	size_t i;
 
@@ -153,8 +166,8 @@ static int output_format(struct bc_cli *c)
 		bc_err_set(&c->e, "-o %.200s: is a folder", c->output);
 		return -1;
 	}
-	if (svg_cmd && lstat(c->output, &sb) == 0 && !S_ISREG(sb.st_mode))
-		return 0; /* a device, a pipe or a link (/dev/stdout) takes the SVG as it is */
+	if ((svg_cmd || (report && !c->fmt_given)) && lstat(c->output, &sb) == 0 && !S_ISREG(sb.st_mode))
+		return 0; /* a device, a pipe or a link (/dev/stdout) takes the SVG (the HTML) as it is */
 	dot = strrchr(c->output, '.');
 	if (dot && strchr(dot, '/'))
 		dot = NULL; /* a dot in a folder's name */
@@ -168,8 +181,21 @@ static int output_format(struct bc_cli *c)
 		}
 		return 0;
 	}
-	if (dot && i < sizeof exts / sizeof exts[0] && exts[i].fmt == -1) {
-		bc_err_set(&c->e, "-o %.200s: only diagram writes SVG; %s writes .csv, .json, .txt or .table", c->output,
+	if (report) {
+		if (c->fmt_given)
+			return 0;
+		if (!dot || i == sizeof exts / sizeof exts[0] || (exts[i].fmt != BC_FMT_HTML && exts[i].fmt != BC_FMT_JSON)) {
+			bc_err_set(&c->e, "-o %.200s: report writes HTML or JSON: give a .html or .json file (or - for stdout)",
+				   c->output);
+			return -1;
+		}
+		c->fmt = (enum bc_format)exts[i].fmt;
+		c->output_ext_fmt = true;
+		return 0;
+	}
+	if (dot && i < sizeof exts / sizeof exts[0] && (exts[i].fmt == -1 || exts[i].fmt == BC_FMT_HTML)) {
+		bc_err_set(&c->e, "-o %.200s: only %s writes %s; %s writes .csv, .json, .txt or .table", c->output,
+			   exts[i].fmt == -1 ? "diagram" : "report", exts[i].fmt == -1 ? "SVG" : "HTML",
 			   c->cmd_name ? c->cmd_name : "this subcommand");
 		return -1;
 	}
@@ -181,6 +207,7 @@ static int output_format(struct bc_cli *c)
 		return -1;
 	}
 	c->fmt = (enum bc_format)exts[i].fmt;
+	c->output_ext_fmt = true;
 	return 0;
 }
 
@@ -303,7 +330,7 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 			return -1;
 		}
 		snprintf(opt, sizeof opt, "--%s", opt_name(lo, ch));
-		if (ch >= G_FORMAT && ch <= G_OUTPUT) {
+		if (ch >= G_FORMAT && ch <= G_TABLE) {
 			if ((ch != G_SET && once(c, &c->seen_global, ch - G_FORMAT, opt)) || global_opt(c, ch, optarg))
 				return -1;
 		} else if ((!(ch & BC_OPT_MULTI) && once(c, seen, ch, opt)) || on_opt(c, state, ch, opt, optarg)) {
@@ -312,6 +339,21 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 	}
 	if (output_format(c))
 		return -1;
+	if (c->cmd_name && strcmp(c->cmd_name, "report") == 0) {
+		/* the report writes HTML wherever stdout goes, or its JSON tree */
+		if (!c->fmt_given && !c->output_ext_fmt)
+			c->fmt = BC_FMT_HTML;
+		if (c->fmt != BC_FMT_HTML && c->fmt != BC_FMT_JSON) {
+			bc_err_set(&c->e, "--format: report writes html or json");
+			return -1;
+		}
+	} else if (c->fmt == BC_FMT_HTML) {
+		bc_err_set(&c->e, "--format html: only report writes HTML (%s writes table, csv or json)",
+			   c->cmd_name ? c->cmd_name : "this subcommand");
+		return -1;
+	} else if (!c->fmt_given && !c->output_ext_fmt) {
+		c->fmt = isatty(fileno(c->out)) ? BC_FMT_TABLE : BC_FMT_CSV; /* -f auto (SPEC 4.18) */
+	}
 	if (optind >= argc && c->vehicle_optional)
 		return 0;
 	if (optind >= argc) {
@@ -326,6 +368,7 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 	if (bc_vehicle_load_file(c->vehicle_path, c->sets, c->nsets, &c->vdoc, &c->e))
 		return -1;
 	c->have_vehicle = true;
+	c->doc.axle_groups = c->vdoc.axles_form || c->vdoc.units_form;
 	return select_load(c);
 }
 
@@ -384,13 +427,88 @@ int bc_cli_wet_road(struct bc_cli *c, const char *cmd)
 	return 0;
 }
 
+void bc_cli_dec_of(double x, struct bc_qdec *dec)
+{
+	char b[48], why[64];
+	double y;
+
+	bc_fmt_double(b, sizeof b, x);
+	if (bc_quantity_parse_dec(b, BC_DIM_NONE, 0, &y, dec, why, sizeof why) != 0) {
+		memset(dec, 0, sizeof *dec);
+		dec->m = 1;
+		dec->factor = x;
+		dec->p10 = BC_QDEC_NOT_P10;
+	}
+}
+
 double bc_cli_step_value(long i, double step)
 {
-	/* i / (1/step) when that is a whole number: 3 x 0.1 is then 0.3, not
-	 * 0.30000000000000004 */
-	double rate = 1 / step, n = floor(rate + 0.5);
+	/* the step's decimal times i, rounded once: 3 x 0.1 is 0.3, not
+	 * 0.30000000000000004 (SPEC 4.18) */
+	return bc_decimal_multiple(step, i);
+}
 
-	return n >= 1 && fabs(rate - n) <= 1e-9 * rate ? (double)i / n : (double)i * step;
+int bc_cli_qty_dec(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
+		   double *out, struct bc_qdec *dec)
+{
+	char why[256];
+
+	if (bc_quantity_parse_dec(arg, dim, flags, out, dec, why, sizeof why)) {
+		bc_err_set(&c->e, "%s: %s", opt, why);
+		return -1;
+	}
+	if (!dec->exact) /* more than 18 digits: the double it reads as */
+		bc_cli_dec_of(*out, dec);
+	return 0;
+}
+
+long bc_cli_grid(struct bc_cli *c, enum bc_qty q, double r_si, double cap_si, bool step_given, bool end_given,
+		 double end_si, struct bc_qdec *step, const char *what)
+{
+	double per, r, t, sv, n;
+	static const int mult[] = { 10, 20, 25, 50 };
+	int k, i;
+
+	bc_qty_unit(q, c->units, &per);
+	if (!step_given) {
+		/* the smallest {1, 2, 2.5, 5} 10^k at least R/20, in the display unit */
+		r = (end_given ? end_si : r_si) / per;
+		if (!(r > 0) || !isfinite(r)) {
+			bc_err_set(&c->e, "%s: the range is empty", what);
+			return -1;
+		}
+		t = r / 20;
+		k = (int)floor(log10(t));
+		for (;; k++) {
+			for (i = 0; i < 4; i++) {
+				double x = mult[i] * pow(10, k - 1);
+
+				if (x >= t * (1 - 1e-12))
+					break;
+			}
+			if (i < 4)
+				break;
+		}
+		memset(step, 0, sizeof *step);
+		step->m = mult[i];
+		step->e = k - 1;
+		step->factor = per;
+		step->p10 = bc_quantity_pow10(per);
+		step->exact = true;
+	}
+	c->doc.grid_unit_si = step->factor;
+	sv = bc_qdec_value(step, 1, true);
+	if (end_given)
+		return bc_cli_steps(c, sv, end_si, what);
+	/* the smallest whole number of steps at or beyond R, none beyond a cap */
+	n = ceil(r_si / sv * (1 - 1e-9));
+	if (isfinite(cap_si) && n * sv > cap_si * (1 + 1e-9))
+		n = floor(cap_si / sv * (1 + 1e-9));
+	if (!(n <= 100000)) {
+		bc_err_set(&c->e, "%s: more than 100000 rows; use a larger step", what);
+		return -1;
+	}
+	return n < 0 ? 0 : (long)n;
 }
 
 int bc_cli_pressure_limit(struct bc_cli *c, const char *cmd, double pedal_n, double *p_max, enum bc_limited_by *by)
@@ -530,8 +648,8 @@ void bc_cli_axle_table(struct bc_cli *c, struct bc_onode *row, const char *const
 	struct bc_onode *arr;
 	int i, k;
 
-	if (c->fmt != BC_FMT_JSON)
-		return; /* JSON only: nothing to build for a table or CSV */
+	if (!bc_cli_axle_groups(c))
+		return; /* JSON only (and CSV's column groups): nothing to build for a table */
 	arr = bc_out_arr(d, row, "axles", "axles");
 	bc_out_json_only(row);
 	for (i = 0; i < c->vdoc.v.naxles; i++) {

@@ -28,6 +28,7 @@ struct bias_args {
 	double mu[BIAS_MAX_MU];
 	size_t nmu;
 	double speed_mps, speed_max_mps, speed_step_mps, match_speed_mps, match_mu;
+	struct bc_qdec step_dec, speed_dec; /* as written (SPEC 4.18) */
 	int gear;
 };
 
@@ -39,9 +40,14 @@ static int bias_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 	case O_MU:
 		a->nmu = 0; /* --mu replaces the default (an option comes once) */
 		return bc_cli_mu_list(c, arg, a->mu, BIAS_MAX_MU, &a->nmu);
-	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
+	case O_SPEED:
+		/* a typed speed prints back as typed (SPEC 4.18) */
+		if (bc_cli_qty_dec(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps, &a->speed_dec))
+			return -1;
+		c->doc.grid_unit_si = a->speed_dec.factor;
+		return 0;
 	case O_SPEED_MAX: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_max_mps);
-	case O_SPEED_STEP: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_step_mps);
+	case O_SPEED_STEP: return bc_cli_qty_dec(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_step_mps, &a->step_dec);
 	case O_MATCH_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->match_speed_mps);
 	case O_MATCH_MU: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->match_mu);
 	case O_GEAR: return bc_cli_gear_opt(c, opt, arg, &a->gear);
@@ -136,6 +142,7 @@ static void bias_row(struct bc_cli *c, struct bc_onode *arr, double speed, doubl
 	int j;
 
 	bc_out_num(d, row, "speed", "speed", BC_Q_SPEED, 1, speed);
+	bc_out_grid(row);
 	bc_out_num(d, row, "mu", "mu", BC_Q_NONE, 3, mu);
 	bc_out_num(d, row, "ideal_front_share", "ideal front", BC_Q_NONE, 4, ok ? brake_front_share(v, p) : BC_NAN);
 	bc_out_num(d, row, "z", "z", BC_Q_Z, 4, ok ? p->z : BC_NAN);
@@ -215,7 +222,9 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 	if (BC_SEEN(&a, O_SPEED)) {
 		nsp = 0;
 	} else {
-		nsp = bc_cli_steps(c, a.speed_step_mps, a.speed_max_mps, "--speed-step/--speed-max");
+		/* SPEC 4.18: a round default grid to 200 km/h (or a given end) in the -u system */
+		nsp = bc_cli_grid(c, BC_Q_SPEED, a.speed_max_mps, BC_INF, BC_SEEN(&a, O_SPEED_STEP), BC_SEEN(&a, O_SPEED_MAX),
+				  a.speed_max_mps, &a.step_dec, "--speed-step/--speed-max");
 		if (nsp < 0)
 			return BC_EXIT_USAGE;
 		if (nsp * (long)a.nmu > BIAS_MAX_ROWS) {
@@ -240,7 +249,7 @@ int cmd_bias(struct bc_cli *c, int argc, char **argv)
 	arr = bc_out_arr(d, &d->root, "rows", "Dynamic bias: the ideal point at each friction and speed");
 	for (k = 0; k < a.nmu; k++)
 		for (i = 0; i <= nsp; i++) {
-			double sp = BC_SEEN(&a, O_SPEED) ? a.speed_mps : bc_cli_step_value(i, a.speed_step_mps);
+			double sp = BC_SEEN(&a, O_SPEED) ? a.speed_mps : bc_qdec_value(&a.step_dec, i, true);
 			struct bias_point p;
 
 			if (bias_at(c, sp, a.mu[k], a.gear, &p))

@@ -16,6 +16,7 @@ const struct bc_optset bc_booster_optset = BC_OPTSET(booster_opts);
 struct booster_args {
 	unsigned seen;
 	double target, pedal, pedal_max, pedal_step;
+	struct bc_qdec step_dec; /* the step as written (SPEC 4.18) */
 };
 
 static int booster_opt(struct bc_cli *c, void *state, int id, const char *opt, const char *arg)
@@ -26,7 +27,7 @@ static int booster_opt(struct bc_cli *c, void *state, int id, const char *opt, c
 	case O_TARGET: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->target);
 	case O_PEDAL: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal);
 	case O_PEDAL_MAX: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_max);
-	case O_PEDAL_STEP: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_step);
+	case O_PEDAL_STEP: return bc_cli_qty_dec(c, opt, arg, BC_DIM_FORCE, 0, &a->pedal_step, &a->step_dec);
 	default: return 0;
 	}
 }
@@ -45,7 +46,7 @@ static double decel_at(const struct bc_vehicle *v, const struct bc_load *ld, con
 	return (ff + fr) / ld->mass_kg;
 }
 
-static void add_row(struct bc_cli *c, struct bc_onode *arr, const struct bc_hydraulics *h, double pedal)
+static void add_row(struct bc_cli *c, struct bc_onode *arr, const struct bc_hydraulics *h, double pedal, bool grid)
 {
 	const struct bc_vehicle *v = &c->vdoc.v;
 	struct bc_doc *d = &c->doc;
@@ -53,6 +54,8 @@ static void add_row(struct bc_cli *c, struct bc_onode *arr, const struct bc_hydr
 	double p = 0, dec = decel_at(v, c->load, h, pedal, &p);
 
 	bc_out_num(d, row, "pedal_force", "pedal", BC_Q_FORCE, 1, pedal);
+	if (grid)
+		bc_out_grid(row);
 	bc_out_num(d, row, "pressure", "P front", BC_Q_PRESSURE, 1, p);
 	bc_out_num(d, row, "pressure_rear", "P rear", BC_Q_PRESSURE, 1, bc_valve_pressure(&v->valve, p));
 	bc_out_num(d, row, "deceleration", "D", BC_Q_ACCEL, 3, dec);
@@ -120,9 +123,9 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 		bc_err_set(&c->e, "--pedal-force-max must be > 0");
 		return BC_EXIT_USAGE;
 	}
-	if (!BC_SEEN(&a, O_PEDAL_STEP))
-		a.pedal_step = a.pedal_max / 20;
-	n = bc_cli_steps(c, a.pedal_step, a.pedal_max, "--pedal-force-step/--pedal-force-max");
+	/* SPEC 4.18: a round default grid to 500 N (or a given end) in the -u system */
+	n = bc_cli_grid(c, BC_Q_FORCE, a.pedal_max, BC_INF, BC_SEEN(&a, O_PEDAL_STEP), BC_SEEN(&a, O_PEDAL_MAX), a.pedal_max,
+			&a.step_dec, "--pedal-force-step/--pedal-force-max");
 	if (n < 0)
 		return BC_EXIT_USAGE;
 
@@ -178,12 +181,12 @@ int cmd_booster(struct bc_cli *c, int argc, char **argv)
 	}
 	arr = bc_out_arr(d, r, "rows", "Pedal force, line pressure, deceleration, pedal travel");
 	for (i = 0; i <= n; i++) {
-		double f = (double)i * a.pedal_step;
+		double f = bc_qdec_value(&a.step_dec, i, true);
 
 		/* the saturation knee is a row of its own */
-		if (isfinite(sat_pedal) && sat_pedal > (double)(i - 1) * a.pedal_step && sat_pedal < f && i > 0)
-			add_row(c, arr, &h, sat_pedal);
-		add_row(c, arr, &h, f);
+		if (isfinite(sat_pedal) && i > 0 && sat_pedal > bc_qdec_value(&a.step_dec, i - 1, true) && sat_pedal < f)
+			add_row(c, arr, &h, sat_pedal, false);
+		add_row(c, arr, &h, f, true);
 	}
 	return BC_EXIT_OK;
 }

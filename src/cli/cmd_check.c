@@ -480,6 +480,7 @@ int cmd_check(struct bc_cli *c, int argc, char **argv)
 	if (bc_cli_parse(c, argc, argv, bc_check_optset.defs, bc_check_optset.n, check_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	if (BC_SEEN(&a, O_LIST)) {
+		c->doc.main_table = "standards";
 		list_standards(c);
 		return BC_EXIT_OK;
 	}
@@ -506,6 +507,7 @@ int cmd_check(struct bc_cli *c, int argc, char **argv)
 			return BC_EXIT_USAGE;
 		}
 	}
+	c->doc.main_table = nstd == 1 ? "tests" : "standards.tests";
 	if (nstd == 1) {
 		rc = run_standard(c, std[0], &a, &c->doc.root);
 		return rc < 0 ? BC_EXIT_USAGE : rc ? BC_EXIT_FAIL : BC_EXIT_OK;

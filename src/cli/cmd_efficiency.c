@@ -28,6 +28,7 @@ struct eff_dist {
 struct eff_args {
 	unsigned seen;
 	double p_max, p_step, mu_max, mu_step, speed_mps;
+	struct bc_qdec p_step_dec; /* the step as written (SPEC 4.18) */
 	struct bc_mc_opts mc;
 	/* the load the sweep uses: the selected one, at --speed V (SPEC 4.17) */
 	const struct bc_load *ld;
@@ -52,7 +53,7 @@ static int eff_opt(struct bc_cli *c, void *state, int id, const char *opt, const
 	case O_DEMAND: a->demand = arg; return 0;
 	case O_ROADMU: a->road_mu = arg; return 0;
 	case O_PMAX: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_max);
-	case O_PSTEP: return bc_cli_qty(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_step);
+	case O_PSTEP: return bc_cli_qty_dec(c, opt, arg, BC_DIM_PRESSURE, 0, &a->p_step, &a->p_step_dec);
 	case O_MUMAX: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_max);
 	case O_MUSTEP: return bc_cli_num(c, opt, arg, 1e-6, 10, &a->mu_step);
 	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed_mps);
@@ -75,15 +76,31 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 		return BC_EXIT_USAGE;
 	}
 	if (!BC_SEEN(a, O_PMAX)) {
-		a->p_max = bc_pressure_both_locked(v, a->ld);
-		if (!(a->p_max > 0) || !isfinite(a->p_max)) {
+		/* SPEC 4.18: R the pressure at which every axle has locked on mu
+		 * = 1, capped at the second support's lift-off and 4.13's p_max */
+		double cap = BC_INF, lift, r = bc_pressure_both_locked(v, a->ld);
+		enum bc_limited_by by;
+
+		if (!(r > 0) || !isfinite(r)) {
 			bc_err_set(&c->e, "efficiency: the brakes never lock; give --pressure-max");
 			return BC_EXIT_USAGE;
 		}
+		if (bc_cli_pressure_limit(c, "efficiency", 0, &cap, &by) != 0 || !(cap > 0))
+			cap = BC_INF;
+		n = bc_cli_grid(c, BC_Q_PRESSURE, r < cap ? r : cap, cap, BC_SEEN(a, O_PSTEP), false, 0, &a->p_step_dec,
+				"--pressure-step/--pressure-max");
+		if (n < 0)
+			return BC_EXIT_USAGE;
+		lift = bc_pressure_liftoff(v, a->ld, bc_qdec_value(&a->p_step_dec, n, true));
+		if (lift < cap) {
+			cap = lift;
+			n = bc_cli_grid(c, BC_Q_PRESSURE, r < cap ? r : cap, cap, BC_SEEN(a, O_PSTEP), false, 0,
+					&a->p_step_dec, "--pressure-step/--pressure-max");
+		}
+	} else {
+		n = bc_cli_grid(c, BC_Q_PRESSURE, 0, BC_INF, BC_SEEN(a, O_PSTEP), true, a->p_max, &a->p_step_dec,
+				"--pressure-step/--pressure-max");
 	}
-	if (!BC_SEEN(a, O_PSTEP))
-		a->p_step = a->p_max / 20;
-	n = bc_cli_steps(c, a->p_step, a->p_max, "--pressure-step/--pressure-max");
 	if (n < 0)
 		return BC_EXIT_USAGE;
 	bc_out_str(d, &d->root, "load", "Load", c->load->name);
@@ -94,11 +111,18 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 		struct bc_pressure_point p;
 		struct bc_onode *row;
 
-		if (bc_efficiency_at_pressure(v, a->ld, (double)i * a->p_step, &p) != BC_OK)
+		double pa = bc_qdec_value(&a->p_step_dec, i, true);
+
+		if (bc_efficiency_at_pressure(v, a->ld, pa, &p) != BC_OK)
 			break; /* rear lift-off: beyond what the model describes */
 		row = bc_out_row(d, arr);
+		/* a circuit at the application pressure shows the grid's decimal */
 		bc_out_num(d, row, "pressure_front", "Pf", BC_Q_PRESSURE, 1, p.pressure_front_pa);
+		if (!(p.pressure_front_pa < pa) && !(p.pressure_front_pa > pa))
+			bc_out_grid(row);
 		bc_out_num(d, row, "pressure_rear", "Pr", BC_Q_PRESSURE, 1, p.pressure_rear_pa);
+		if (!(p.pressure_rear_pa < pa) && !(p.pressure_rear_pa > pa))
+			bc_out_grid(row);
 		bc_out_num(d, row, "force_front", "Ff", BC_Q_FORCE, 1, p.force_front_n);
 		bc_out_num(d, row, "force_rear", "Fr", BC_Q_FORCE, 1, p.force_rear_n);
 		bc_out_num(d, row, "z", "z", BC_Q_Z, 3, p.z);
@@ -115,22 +139,24 @@ static int vs_pressure(struct bc_cli *c, struct eff_args *a)
 			char key[64];
 			int j;
 
-			if (c->fmt != BC_FMT_JSON) /* JSON has it below */
-				bc_out_num(d, row, "application_pressure", "Pa", BC_Q_PRESSURE, 1, (double)i * a->p_step);
+			bc_out_num(d, row, "application_pressure", "Pa", BC_Q_PRESSURE, 1, pa);
+			bc_out_grid(row);
 			for (j = 0; j < v->naxles; j++) {
 				snprintf(key, sizeof key, "f_%s", v->axle[j].name);
 				/* the label lives in the document; the key is copied */
 				bc_out_num(d, row, key, bc_doc_keep(d, key), BC_Q_NONE, 3, p.coefficient[j]);
 			}
 		}
-		if (c->fmt == BC_FMT_JSON) {
+		if (bc_cli_axle_groups(c)) {
 			/* SPEC 4.14: the application pressure and the Fig 3.13 columns per axle */
 			static const char *const keys[] = { "pressure", "force", "load", "braking_coefficient" };
 			static const enum bc_qty q[] = { BC_Q_PRESSURE, BC_Q_FORCE, BC_Q_FORCE, BC_Q_NONE };
 			const double *const vals[] = { p.pressure_pa, p.force_n, p.load_n, p.coefficient };
 
-			bc_out_num(d, row, "application_pressure", "Pa", BC_Q_PRESSURE, 1, (double)i * a->p_step);
-			bc_out_json_only(row);
+			if (v->naxles <= 2) {
+				bc_out_num(d, row, "application_pressure", "Pa", BC_Q_PRESSURE, 1, pa);
+				bc_out_json_only(row);
+			}
 			bc_cli_axle_table(c, row, keys, q, 4, vals);
 		}
 		bc_cli_couplings(c, row, p.force_n, p.z, true);

@@ -72,7 +72,7 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 	for (i = 0; i <= nrows; i++) {
 		struct bc_ideal_point p;
 
-		if (bc_ideal_at(v, ld, (double)i * a->z_step, &p) != BC_OK)
+		if (bc_ideal_at(v, ld, bc_cli_step_value(i, a->z_step), &p) != BC_OK)
 			break; /* the rear axle has lifted off: no negative loads */
 		row = bc_out_row(d, arr);
 		bc_out_num(d, row, "z", "z", BC_Q_Z, 3, p.z);
@@ -121,7 +121,7 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 					mp.lock_pressure_pa[j] = mp.efficiency_axle[j] = BC_NAN;
 			bc_out_num(d, row, "z_max", "z max", BC_Q_Z, 4, mp.efficiency * mu);
 			bc_cli_lock_order(c, row, mp.lock_pressure_pa);
-			if (c->fmt == BC_FMT_JSON) {
+			if (bc_cli_axle_groups(c)) {
 				static const char *const keys[] = { "lock_z", "lock_pressure" };
 				static const enum bc_qty q[] = { BC_Q_NONE, BC_Q_PRESSURE };
 				double lz[BC_MAX_AXLES];
@@ -156,7 +156,7 @@ static int ideal_load(struct bc_cli *c, const struct ideal_args *a, const struct
 		bc_out_num(d, row, "rear_slope", "rear dFf/dFr", BC_Q_NONE, 4, lk.rear_slope);
 		bc_out_num(d, row, "meet_front_force", "meet Ff", BC_Q_FORCE, 1, lk.meet_front_n);
 		bc_out_num(d, row, "meet_rear_force", "meet Fr", BC_Q_FORCE, 1, lk.meet_rear_n);
-		if (c->fmt == BC_FMT_JSON) {
+		if (bc_cli_axle_groups(c)) {
 			/* SPEC 4.14: the installed distribution's lock on this mu, per
 			 * axle: the z at which it locks (null where it cannot) */
 			static const char *const keys[] = { "lock_z", "lock_pressure" };
@@ -215,6 +215,8 @@ int cmd_ideal(struct bc_cli *c, int argc, char **argv)
 			return BC_EXIT_USAGE;
 	} else {
 		struct bc_onode *arr = bc_out_arr(d, &d->root, "loads", "Load conditions");
+
+		d->main_table = "loads.rows";
 
 		for (i = 0; i < c->vdoc.v.nloads; i++)
 			if (ideal_load(c, &a, &c->vdoc.v.loads[i], bc_out_row(d, arr), nrows))

@@ -182,6 +182,7 @@ int cmd_proportion(struct bc_cli *c, int argc, char **argv)
 
 	memset(&a, 0, sizeof a);
 	bc_cli_mc_init(&a.mc);
+	c->doc.main_table = "requirements";
 	if (bc_cli_parse(c, argc, argv, bc_proportion_optset.defs, bc_proportion_optset.n, prop_opt, &a, &a.seen))
 		return BC_EXIT_USAGE;
 	if (bc_cli_no_combination(c, "proportion"))

@@ -73,6 +73,8 @@ int cmd_show(struct bc_cli *c, int argc, char **argv)
 	unsigned seen = 0;
 	double static_n[BC_MAX_AXLES];
 
+	c->doc.main_table = "loads";
+	c->doc.axles_table = true;
 	if (bc_cli_parse(c, argc, argv, bc_show_optset.defs, bc_show_optset.n, no_opts, NULL, &seen))
 		return BC_EXIT_USAGE;
 	v = &c->vdoc.v;

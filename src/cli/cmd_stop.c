@@ -71,7 +71,15 @@ static int stop_opt(struct bc_cli *c, void *state, int id, const char *opt, cons
 		a->mode = id;
 	}
 	switch (id) {
-	case O_SPEED: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->speed);
+	case O_SPEED: {
+		struct bc_qdec dec;
+
+		/* a typed speed prints back as typed (SPEC 4.18) */
+		if (bc_cli_qty_dec(c, opt, arg, BC_DIM_SPEED, 0, &a->speed, &dec))
+			return -1;
+		c->doc.grid_unit_si = dec.factor;
+		return 0;
+	}
 	case O_FINAL: return bc_cli_qty(c, opt, arg, BC_DIM_SPEED, 0, &a->final_speed);
 	case O_DECEL: return bc_cli_qty(c, opt, arg, BC_DIM_ACCEL, 0, &a->value);
 	case O_FORCE: return bc_cli_qty(c, opt, arg, BC_DIM_FORCE, 0, &a->value);
@@ -615,15 +623,17 @@ int cmd_stop(struct bc_cli *c, int argc, char **argv)
 	}
 	bc_out_str(d, r, "load", "Load", c->load->name);
 	bc_out_str(d, r, "mode", "Brake input", a.mode ? mode_names[a.mode] : "spring brakes");
-	/* SPEC 4.18: the surface of --mu (null in the other modes); JSON only
-	 * until 4.18's output changes move the tables */
+	/* SPEC 4.18: the surface of --mu (null in the other modes, which tables
+	 * and CSV leave out) */
 	bc_out_num(d, r, "mu", "Surface friction", BC_Q_NONE, 3, a.mode == O_MU ? a.value : BC_NAN);
-	bc_out_json_only(r);
+	if (a.mode != O_MU)
+		bc_out_json_only(r);
 	bc_out_str(d, r, "brake_state", "Brake state", a.state_name);
 	if (v->wet_road_engaged)
 		bc_out_num(d, r, "wet_road_valve", "Wet-road valve (front pressure factor)", BC_Q_NONE, 3,
 			   v->wet_road_valve);
 	bc_out_num(d, r, "initial_speed", "Initial speed", BC_Q_SPEED, 2, a.speed);
+	bc_out_grid(r);
 	bc_out_num(d, r, "final_speed", "Final speed", BC_Q_SPEED, 2, a.final_speed);
 	bc_out_num(d, r, "grade", "Grade (rise/run)", BC_Q_PERCENT, 2, a.grade);
 	bc_out_num(d, r, "brake_force", "Brake force", BC_Q_FORCE, 1, o.brake_force_n);

@@ -91,8 +91,10 @@ static const struct bc_cmd commands[] = {
 
 static const char global_usage[] =
 	"global options (before or after the subcommand):\n"
-	"  -f, --format table|csv|json   output format (default table)\n"
-	"  -u, --units si|us             units of table and CSV output (default si)\n"
+	"  -f, --format auto|table|csv|json\n"
+	"                                output format (default auto: the table on a terminal, CSV otherwise)\n"
+	"  -u, --units si|us             units of table and CSV output and of default grids (default si)\n"
+	"      --table NAME              CSV's table (and -f table's one table): a dotted key path, or summary\n"
 	"  -o, --output FILE             write FILE (atomically; its extension .csv, .json, .txt or .table\n"
 	"                                names the format unless -f is given; diagram: .svg; - is stdout)\n"
 	"      --load NAME               load condition (default: the first in the file)\n"
@@ -233,7 +235,7 @@ static int takes_value(const char *a)
 {
 	return strcmp(a, "-f") == 0 || strcmp(a, "-u") == 0 || strcmp(a, "--format") == 0 ||
 	       strcmp(a, "--units") == 0 || strcmp(a, "--load") == 0 || strcmp(a, "--set") == 0 ||
-	       strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0;
+	       strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0 || strcmp(a, "--table") == 0;
 }
 
 static int wants_help(int argc, char **argv)
@@ -249,8 +251,26 @@ static int wants_help(int argc, char **argv)
 	return 0;
 }
 
+/* --table NAME names one of the document's tables (SPEC 4.18). */
+static int check_table(struct bc_cli *c, int rc)
+{
+	char names[1024];
+
+	if (rc == BC_EXIT_USAGE || c->raw_output || !c->table)
+		return rc;
+	if (bc_doc_has_table(&c->doc, c->table)) {
+		c->doc.pick = c->table;
+		return rc;
+	}
+	bc_doc_table_names(&c->doc, names, sizeof names);
+	fprintf(c->err, "brakecalc: --table: no table '%.60s' in %s's output (its tables: %s)\n", c->table,
+		c->cmd_name, names);
+	return BC_EXIT_USAGE;
+}
+
 static int finish_output(struct bc_cli *c, int rc)
 {
+	rc = check_table(c, rc);
 	if (rc != BC_EXIT_USAGE && !c->raw_output && c->output && strcmp(c->output, "-") != 0) {
 		/* -o FILE (SPEC 4.18): rendered whole, then written atomically */
 		char *buf = NULL;
@@ -283,7 +303,20 @@ static int finish_output(struct bc_cli *c, int rc)
 
 int bc_main(int argc, char **argv, FILE *out, FILE *err)
 {
-	static char *sub_argv[1024];
+	return bc_run(argc, argv, out, err, NULL);
+}
+
+void bc_capture_free(struct bc_capture *cap)
+{
+	bc_doc_free(&cap->doc);
+	if (cap->have_vehicle)
+		bc_vehicle_doc_release(&cap->vdoc);
+	cap->have_vehicle = false;
+}
+
+int bc_run(int argc, char **argv, FILE *out, FILE *err, struct bc_capture *cap)
+{
+	char *sub_argv[1024];
 	struct bc_cli c;
 	const struct bc_cmd *cmd;
 	int i = 1, j, n = 0, rc;
@@ -345,9 +378,22 @@ int bc_main(int argc, char **argv, FILE *out, FILE *err)
 	c.err = err;
 	c.cmd_name = cmd->name;
 	bc_doc_init(&c.doc);
+	c.capture = cap != NULL;
 	rc = cmd->run(&c, n, sub_argv);
 	if (rc == BC_EXIT_USAGE)
 		fprintf(err, "brakecalc: %s\n", c.e.msg);
+	if (cap) {
+		/* the report's part (SPEC 4.18): its document, not its bytes;
+		 * the vehicle lives on with it (the document may name its text) */
+		rc = check_table(&c, rc);
+		if (rc != BC_EXIT_USAGE && c.raw_output && (fflush(c.out) != 0 || ferror(c.out)))
+			rc = BC_EXIT_USAGE;
+		cap->doc = c.doc;
+		cap->vdoc = c.vdoc;
+		cap->have_vehicle = c.have_vehicle;
+		cap->raw = c.raw_output;
+		return rc;
+	}
 	rc = finish_output(&c, rc);
 	bc_doc_free(&c.doc);
 	if (c.have_vehicle)

@@ -24,5 +24,6 @@
 #include "bc_booster.h"
 #include "bc_plot.h"
 #include "bc_thermal.h"
+#include "bc_grid.h"
 
 #endif

@@ -151,5 +151,9 @@ double bc_fixed_share_eff_rear(const struct bc_load *ld, double L, double phi, d
 enum bc_status bc_pressure_for_force(const struct bc_vehicle *v, double force_n, double *pa);
 /* Application pressure at which every axle has locked on mu = 1 (display default). */
 double bc_pressure_both_locked(const struct bc_vehicle *v, const struct bc_load *ld);
+/* The highest application pressure at or below p_hi whose efficiency point
+ * exists (below the second support's lift-off, SPEC 4.18's cap of the
+ * default grid): p_hi's own point exists: infinity. */
+double bc_pressure_liftoff(const struct bc_vehicle *v, const struct bc_load *ld, double p_hi);
 
 #endif

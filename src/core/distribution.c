@@ -1168,6 +1168,26 @@ double bc_pressure_both_locked(const struct bc_vehicle *v, const struct bc_load 
 	return p;
 }
 
+double bc_pressure_liftoff(const struct bc_vehicle *v, const struct bc_load *ld, double p_hi)
+{
+	struct bc_pressure_point pt;
+	double lo = 0, hi = p_hi;
+	int k;
+
+	if (!(p_hi > 0) || bc_efficiency_at_pressure(v, ld, p_hi, &pt) == BC_OK)
+		return BC_INF;
+	/* the point's status turns at the lift-off: bisect to a relative 1e-12 */
+	for (k = 0; k < 200 && hi - lo > 1e-12 * hi; k++) {
+		double mid = 0.5 * (lo + hi);
+
+		if (bc_efficiency_at_pressure(v, ld, mid, &pt) == BC_OK)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
 enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *ld, double mu,
 			      struct bc_ideal_point *out, bool *falling)
 {

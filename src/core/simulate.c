@@ -498,13 +498,11 @@ static void fill_row(const struct sim *s, double t, const double *x, struct bc_s
 	row->ebd_flag = ebd_flag;
 }
 
-/* The end of period k: (k + 1)/rate when 1/dt is a whole number (1 ms: 0.018,
- * not 0.018000000000000002), else (k + 1) dt. */
+/* The end of period k: (k + 1) dt as a decimal (1 ms: 0.018, not
+ * 0.018000000000000002; SPEC 4.18). */
 static double period_end(double dt, long k)
 {
-	double rate = 1 / dt, n = floor(rate + 0.5);
-
-	return fabs(rate - n) <= 1e-9 * rate ? (double)(k + 1) / n : (double)(k + 1) * dt;
+	return bc_decimal_multiple(dt, k + 1);
 }
 
 enum bc_status bc_simulate(const struct bc_sim_in *in, bc_sim_row_fn on_row, void *row_ctx, struct bc_sim_out *out)

@@ -193,7 +193,8 @@ static enum bc_status sweep_rule(const struct bc_vehicle *v, const struct bc_loa
 	for (i = 1; i <= n; i++) {
 		struct bc_adh a;
 		double s;
-		enum bc_status st = bc_adhesion_at(v, ld, i * Z_STEP, &a);
+		/* z = 5i / 10^4, one correctly rounded division (SPEC 4.18's grid) */
+		enum bc_status st = bc_adhesion_at(v, ld, (double)(5 * i) / 10000, &a);
 
 		if (st == BC_ELIFTOFF)
 			break;

@@ -7,6 +7,7 @@
 
 #include "bc_core.h"
 #include "bc_thermal.h"
+#include "bc_grid.h"
 
 double bc_thermal_gamma_pad(const struct bc_thermal *th)
 {
@@ -360,13 +361,10 @@ static void state_row(struct bc_th_run *r, double t, const double *x, struct bc_
 	}
 }
 
-/* k every: k / (1 / every) when 1 / every is a whole number (0.3, not
- * 0.30000000000000004), else k x every (as simulate's periods). */
+/* k every as a decimal (0.3, not 0.30000000000000004; SPEC 4.18). */
 static double row_offset(double every, double k)
 {
-	double rate = 1 / every, n = floor(rate + 0.5);
-
-	return n >= 1 && fabs(rate - n) <= 1e-9 * rate ? k / n : k * every;
+	return bc_decimal_multiple(every, (long)k);
 }
 
 void bc_th_emit_row(struct bc_th_run *r)

@@ -340,6 +340,24 @@ void bc_out_json_only(struct bc_onode *obj)
 		obj->last->json_only = true;
 }
 
+struct bc_onode *bc_out_graft(struct bc_doc *d, struct bc_onode *obj, const char *key, const char *label,
+			      const struct bc_doc *src)
+{
+	struct bc_onode *n = bc_out_obj(d, obj, key, label);
+
+	if (n) {
+		n->child = src->root.child;
+		n->last = src->root.last;
+	}
+	return n;
+}
+
+void bc_out_grid(struct bc_onode *obj)
+{
+	if (obj && obj->last)
+		obj->last->grid = true;
+}
+
 void bc_out_table_only(struct bc_onode *obj)
 {
 	if (obj && obj->last)
@@ -574,86 +592,542 @@ static void csv_field(FILE *f, const char *s)
 	}
 }
 
-static void csv_head(FILE *f, const struct bc_onode *c, enum bc_units u, const char *prefix)
-{
-	char h[256];
-	const char *us = unit_of(c, u);
+/* ---- flattening (SPEC 4.18): one table of records for CSV and --table ---- */
 
-	if (*us)
-		snprintf(h, sizeof h, "%s%s [%s]", prefix, c->key, us);
-	else
-		snprintf(h, sizeof h, "%s%s", prefix, c->key);
-	csv_field(f, h);
+/* Per-axle arrays: column groups in a record, never tables of their own. */
+static bool group_key(const char *k)
+{
+	return k && (strcmp(k, "axles") == 0 || strcmp(k, "couplings") == 0 || strcmp(k, "units") == 0 ||
+		     strcmp(k, "lock_order") == 0);
 }
 
-static void csv_table(FILE *f, const struct bc_onode *arr, enum bc_units u)
+/* dst = a b c, cut at BC_TABLE_NAME_MAX - 1 bytes. */
+static void keycat(char *dst, const char *a, const char *b, const char *c)
 {
-	const struct bc_onode *r, *c;
+	const char *parts[3] = { a, b, c };
+	size_t n = 0, i, k;
 
-	if (!arr->child || arr->child->t != BC_O_OBJ)
+	for (i = 0; i < 3; i++)
+		for (k = 0; parts[i] && parts[i][k] && n + 1 < BC_TABLE_NAME_MAX; k++)
+			dst[n++] = parts[i][k];
+	dst[n] = '\0';
+}
+
+enum { FK_NODE, FK_JOIN, FK_NAMES, FK_LEAD };
+
+struct fcol {
+	char *key;
+	const char *label;
+	const char *lead_arr; /* FK_LEAD: the enclosing array's key */
+	unsigned char q, kind;
+	signed char prec;
+};
+
+struct flat {
+	const struct bc_doc *d;
+	struct fcol *col;
+	size_t ncol, cap, hint;
+	const struct bc_onode **cell;
+	bool collect, oom;
+	bool json_view; /* the members JSON holds (the report's tables) */
+};
+
+/* A member tables and CSV show; a per-axle array the JSON holds alone joins
+ * them in a file of the axles form. */
+static bool flat_member(const struct flat *F, const struct bc_onode *c)
+{
+	if (F->json_view && c->table_only)
+		return false;
+	if (!c->json_only || (F->json_view && !(c->t == BC_O_ARR && group_key(c->key))))
+		return true;
+	return F->d->axle_groups && c->t == BC_O_ARR && group_key(c->key);
+}
+
+/* An element's naming member: its `name`, else its first member, a string. */
+static const struct bc_onode *naming(const struct bc_onode *el)
+{
+	const struct bc_onode *c;
+
+	if (el->t != BC_O_OBJ)
+		return NULL;
+	for (c = el->child; c; c = c->next)
+		if (c->key && strcmp(c->key, "name") == 0)
+			return c->t == BC_O_STR && c->str ? c : NULL;
+	c = el->child;
+	return c && c->t == BC_O_STR && c->str ? c : NULL;
+}
+
+static void flat_emit(struct flat *F, const char *key, const struct bc_onode *n, int kind, const char *lead_arr)
+{
+	size_t i;
+
+	if (F->oom)
 		return;
-	FOR_SHOWN(c, arr->child->child) {
-		csv_head(f, c, u, "");
-		fputs(shown(c->next) ? "," : "\r\n", f);
+	if (F->hint < F->ncol && strcmp(F->col[F->hint].key, key) == 0) {
+		i = F->hint;
+	} else {
+		for (i = 0; i < F->ncol; i++)
+			if (strcmp(F->col[i].key, key) == 0)
+				break;
 	}
-	for (r = arr->child; r; r = r->next)
-		FOR_SHOWN(c, r->child) {
-			char buf[CELL];
+	if (i == F->ncol) {
+		struct fcol *fc;
+		const struct bc_onode *q = kind == FK_JOIN && n->t == BC_O_ARR && n->child ? n->child : n;
 
-			cell_text(buf, sizeof buf, c, u, true);
-			csv_field(f, buf);
-			fputs(shown(c->next) ? "," : "\r\n", f);
+		if (!F->collect)
+			return;
+		if (F->ncol == F->cap) {
+			size_t cap = F->cap ? 2 * F->cap : 32;
+			struct fcol *nc = realloc(F->col, cap * sizeof *nc);
+
+			if (!nc) {
+				F->oom = true;
+				return;
+			}
+			F->col = nc;
+			F->cap = cap;
 		}
+		fc = &F->col[F->ncol];
+		fc->key = malloc(strlen(key) + 1);
+		if (!fc->key) {
+			F->oom = true;
+			return;
+		}
+		strcpy(fc->key, key);
+		fc->label = strchr(key, '.') || kind == FK_LEAD ? NULL : n->label;
+		fc->lead_arr = lead_arr;
+		fc->kind = (unsigned char)kind;
+		fc->q = q->t == BC_O_NUM ? q->q : BC_Q_NONE;
+		fc->prec = q->prec;
+		F->ncol++;
+	}
+	F->hint = i + 1;
+	if (!F->collect)
+		F->cell[i] = n;
 }
 
-static int csv_tables(FILE *f, const struct bc_onode *obj, enum bc_units u, int done)
+/* A record's members under prefix: scalars, objects as dotted keys, per-axle
+ * arrays as column groups, plain arrays joined; other arrays of objects are
+ * tables of their own. */
+static void flat_obj(struct flat *F, const struct bc_onode *obj, const char *prefix, bool root,
+		     const struct bc_onode *skip)
 {
 	const struct bc_onode *c;
+	char key[BC_TABLE_NAME_MAX];
 
-	FOR_SHOWN(c, obj->child) {
-		if (c->t == BC_O_ARR && c->child && c->child->t == BC_O_OBJ) {
-			if (done++)
-				fputs("\r\n", f);
-			csv_table(f, c, u);
-		} else if (c->t == BC_O_OBJ) {
-			done = csv_tables(f, c, u, done);
-		}
-	}
-	return done;
-}
-
-/* A command without a row table: its scalars as one row, nested keys dotted. */
-static void csv_scalars(FILE *f, const struct bc_onode *obj, enum bc_units u, const char *prefix,
-			bool head, int *first)
-{
-	const struct bc_onode *c;
-	char pre[128];
-
-	FOR_SHOWN(c, obj->child) {
-		if (c->t == BC_O_ARR)
+	for (c = obj->child; c; c = c->next) {
+		if (c == skip || !flat_member(F, c) || !c->key)
 			continue;
+		keycat(key, prefix, c->key, NULL);
 		if (c->t == BC_O_OBJ) {
-			snprintf(pre, sizeof pre, "%s%s.", prefix, c->key);
-			csv_scalars(f, c, u, pre, head, first);
-			continue;
-		}
-		if (!*first)
-			fputc(',', f);
-		*first = 0;
-		if (head) {
-			csv_head(f, c, u, prefix);
-		} else {
-			char buf[CELL];
+			char pre[BC_TABLE_NAME_MAX];
 
-			cell_text(buf, sizeof buf, c, u, true);
-			csv_field(f, buf);
+			keycat(pre, key, ".", NULL);
+			flat_obj(F, c, pre, false, NULL);
+		} else if (c->t == BC_O_ARR) {
+			const struct bc_onode *el;
+
+			if (!c->child) {
+				if (!root && !group_key(c->key))
+					flat_emit(F, key, c, FK_JOIN, NULL);
+			} else if (c->child->t != BC_O_OBJ) {
+				flat_emit(F, key, c, FK_JOIN, NULL);
+			} else if (strcmp(c->key, "lock_order") == 0) {
+				flat_emit(F, key, c, FK_NAMES, NULL);
+			} else if (group_key(c->key) && !(root && F->d->axles_table && strcmp(c->key, "axles") == 0)) {
+				for (el = c->child; el; el = el->next) {
+					const struct bc_onode *nm = naming(el);
+					char pre[BC_TABLE_NAME_MAX];
+
+					if (!nm)
+						continue;
+					keycat(pre, key, ".", nm->str);
+					keycat(pre, pre, ".", NULL);
+					flat_obj(F, el, pre, false, nm);
+				}
+			}
+		} else {
+			flat_emit(F, key, c, FK_NODE, NULL);
 		}
 	}
+}
+
+#define FLAT_DEPTH 8
+
+struct flat_lead {
+	const char *arr;
+	const struct bc_onode *name;
+};
+
+typedef void (*flat_row_fn)(struct flat *F, const struct bc_onode *row, const struct flat_lead *lead, int nlead,
+			    void *ctx);
+
+static const struct bc_onode *member(const struct flat *F, const struct bc_onode *obj, const char *key, size_t n)
+{
+	const struct bc_onode *c;
+
+	for (c = obj->child; c; c = c->next)
+		if (c->key && flat_member(F, c) && strlen(c->key) == n && strncmp(c->key, key, n) == 0)
+			return c;
+	return NULL;
+}
+
+/* Visit the rows of the table at path (dotted, no indices) under obj; each
+ * enclosing array's element gives a leading naming column. 1 when the path
+ * names an array of objects (or an empty array), 0 otherwise. */
+static int flat_walk(struct flat *F, const struct bc_onode *obj, const char *path, struct flat_lead *lead, int nlead,
+		     flat_row_fn fn, void *ctx)
+{
+	const char *dot = strchr(path, '.');
+	size_t n = dot ? (size_t)(dot - path) : strlen(path);
+	const struct bc_onode *m = member(F, obj, path, n), *el;
+	int found = 0;
+
+	if (!m || n == 0)
+		return 0;
+	if (!dot) {
+		if (m->t != BC_O_ARR || (m->child && m->child->t != BC_O_OBJ))
+			return 0;
+		for (el = m->child; fn && el; el = el->next)
+			fn(F, el, lead, nlead, ctx);
+		return 1;
+	}
+	if (m->t == BC_O_OBJ)
+		return flat_walk(F, m, dot + 1, lead, nlead, fn, ctx);
+	if (m->t != BC_O_ARR || nlead >= FLAT_DEPTH)
+		return 0;
+	if (!m->child) {
+		/* an empty enclosing array: the path exists when the caller says so */
+		return 0;
+	}
+	if (m->child->t != BC_O_OBJ)
+		return 0;
+	for (el = m->child; el; el = el->next) {
+		lead[nlead].arr = m->key;
+		lead[nlead].name = naming(el);
+		if (lead[nlead].name)
+			found |= flat_walk(F, el, dot + 1, lead, nlead + 1, fn, ctx);
+	}
+	return found;
+}
+
+static void flat_row(struct flat *F, const struct bc_onode *row, const struct flat_lead *lead, int nlead, void *ctx)
+{
+	int i;
+
+	(void)ctx;
+	F->hint = 0;
+	for (i = 0; i < nlead; i++) {
+		char key[BC_TABLE_NAME_MAX];
+
+		keycat(key, "\001", lead[i].name->key, NULL);
+		flat_emit(F, key, lead[i].name, FK_LEAD, lead[i].arr);
+	}
+	flat_obj(F, row, "", false, NULL);
+}
+
+static bool is_summary(const char *name)
+{
+	return !name || strcmp(name, "summary") == 0;
+}
+
+/* Collect the columns of the named table (the union over its rows, in
+ * first-seen order). 0, or -1 when name is no table. */
+static int flat_collect(struct flat *F, const struct bc_doc *d, const char *name)
+{
+	struct flat_lead lead[FLAT_DEPTH];
+
+	memset(F, 0, sizeof *F);
+	F->d = d;
+	F->collect = true;
+	if (is_summary(name)) {
+		flat_obj(F, &d->root, "", true, NULL);
+		return 0;
+	}
+	return flat_walk(F, &d->root, name, lead, 0, flat_row, NULL) ? 0 : -1;
+}
+
+static void flat_free(struct flat *F)
+{
+	size_t i;
+
+	for (i = 0; i < F->ncol; i++)
+		free(F->col[i].key);
+	free(F->col);
+	free(F->cell);
+}
+
+/* A column's heading key: a leading naming column is its member's key, or
+ * ARRAY.KEY when the table has a column of that name. */
+static const char *flat_key(const struct flat *F, size_t i, char *buf, size_t len)
+{
+	const struct fcol *fc = &F->col[i];
+	size_t j;
+
+	if (fc->kind != FK_LEAD)
+		return fc->key;
+	for (j = 0; j < F->ncol; j++)
+		if (F->col[j].kind != FK_LEAD && strcmp(F->col[j].key, fc->key + 1) == 0) {
+			snprintf(buf, len, "%s.%s", fc->lead_arr, fc->key + 1);
+			return buf;
+		}
+	return fc->key + 1;
+}
+
+static const char *flat_unit(const struct fcol *fc, enum bc_units u)
+{
+	double per;
+
+	return fc->q != BC_Q_NONE ? bc_qty_unit((enum bc_qty)fc->q, u, &per) : "";
+}
+
+/* A grid coordinate in a column of its grid unit or a power-of-ten multiple
+ * of it shows the decimal itself: the converted double read back to 15
+ * digits (the grids' decimals have fewer), when that is nearer than 1e-12. */
+static void grid_text(char *buf, size_t len, double grid_unit_si, const struct bc_onode *n, enum bc_units u)
+{
+	double per, r, x, y;
+	char b15[40];
+	int k;
+
+	bc_qty_unit((enum bc_qty)n->q, u, &per);
+	if (n->q == BC_Q_TEMP)
+		return;
+	r = grid_unit_si / per;
+	k = (int)floor(log10(r) + 0.5);
+	if (!(fabs(r / pow(10, k) - 1) <= 1e-12))
+		return;
+	x = n->num / per;
+	snprintf(b15, sizeof b15, "%.15g", x);
+	y = strtod(b15, NULL);
+	if (fabs(y - x) <= 1e-12 * fabs(x))
+		bc_fmt_double(buf, len, y);
+}
+
+static void flat_cell(const struct flat *F, char *buf, size_t len, const struct fcol *fc, const struct bc_onode *n,
+		      enum bc_units u, bool exact)
+{
+	const struct bc_onode *e;
+	size_t o = 0;
+
+	buf[0] = '\0';
+	if (!n) {
+		snprintf(buf, len, "%s", exact ? "" : "-");
+		return;
+	}
+	switch (fc->kind) {
+	case FK_JOIN:
+	case FK_NAMES:
+		for (e = n->child; e && o + 1 < len; e = e->next) {
+			char one[CELL];
+			const struct bc_onode *nm = fc->kind == FK_NAMES ? naming(e) : e;
+
+			if (!nm)
+				continue;
+			cell_text(one, sizeof one, nm, u, exact);
+			o += (size_t)snprintf(buf + o, len - o, "%s%s", o ? ";" : "", one);
+			if (o >= len)
+				o = len - 1;
+		}
+		break;
+	default: cell_text(buf, len, n, u, exact);
+		if (exact && n->grid && n->t == BC_O_NUM && isfinite(n->num) && F->d->grid_unit_si > 0)
+			grid_text(buf, len, F->d->grid_unit_si, n, u);
+	}
+}
+
+struct flat_out {
+	FILE *f;
+	enum bc_units u;
+	bool csv;
+	size_t *w; /* table: column widths, or NULL while measuring */
+	size_t *wm;
+};
+
+#define FLAT_CELL 1024
+
+static void flat_print(struct flat *F, struct flat_out *o)
+{
+	size_t i;
+
+	for (i = 0; i < F->ncol; i++) {
+		char buf[FLAT_CELL];
+
+		flat_cell(F, buf, sizeof buf, &F->col[i], F->cell[i], o->u, o->csv);
+		if (o->csv) {
+			csv_field(o->f, buf);
+			fputs(i + 1 < F->ncol ? "," : "\r\n", o->f);
+		} else if (o->wm) {
+			if (strlen(buf) > o->wm[i])
+				o->wm[i] = strlen(buf);
+		} else {
+			fprintf(o->f, "%s%*s", i ? "  " : "", (int)o->w[i], buf);
+			if (i + 1 == F->ncol)
+				fputc('\n', o->f);
+		}
+	}
+}
+
+static void flat_put(struct flat *F, const struct bc_onode *row, const struct flat_lead *lead, int nlead, void *ctx)
+{
+	memset(F->cell, 0, F->ncol * sizeof *F->cell);
+	flat_row(F, row, lead, nlead, NULL);
+	flat_print(F, ctx);
+}
+
+/* The rows of the table, or the summary: the root's members as one record
+ * (its per-axle arrays as column groups). */
+static void flat_body(struct flat *F, const struct bc_doc *d, const char *name, struct flat_out *o)
+{
+	struct flat_lead lead[FLAT_DEPTH];
+
+	F->collect = false;
+	if (is_summary(name)) {
+		memset(F->cell, 0, F->ncol * sizeof *F->cell);
+		F->hint = 0;
+		flat_obj(F, &d->root, "", true, NULL);
+		flat_print(F, o);
+	} else {
+		flat_walk(F, &d->root, name, lead, 0, flat_put, o);
+	}
+}
+
+/* CSV (RFC 4180) or, with --table, the aligned table of one flattened table. */
+static int flat_write(FILE *f, const struct bc_doc *d, const char *name, enum bc_units u, bool csv)
+{
+	struct flat F;
+	struct flat_out o = { f, u, csv, NULL, NULL };
+	size_t i;
+	char kb[BC_TABLE_NAME_MAX];
+
+	if (flat_collect(&F, d, name) != 0 || F.oom) {
+		bool oom = F.oom;
+
+		flat_free(&F);
+		return oom ? -1 : 0;
+	}
+	F.cell = calloc(F.ncol ? F.ncol : 1, sizeof *F.cell);
+	if (!F.cell) {
+		flat_free(&F);
+		return -1;
+	}
+	if (csv) {
+		for (i = 0; i < F.ncol; i++) {
+			char h[BC_TABLE_NAME_MAX + 64];
+			const char *us = flat_unit(&F.col[i], u);
+
+			snprintf(h, sizeof h, *us ? "%s [%s]" : "%s", flat_key(&F, i, kb, sizeof kb), us);
+			csv_field(f, h);
+			fputs(i + 1 < F.ncol ? "," : "\r\n", f);
+		}
+		flat_body(&F, d, name, &o);
+	} else if (F.ncol) {
+		size_t *w = calloc(F.ncol, sizeof *w);
+
+		if (!w) {
+			flat_free(&F);
+			return -1;
+		}
+		for (i = 0; i < F.ncol; i++) {
+			const char *lb = F.col[i].label ? F.col[i].label : flat_key(&F, i, kb, sizeof kb);
+			size_t lu = strlen(flat_unit(&F.col[i], u)) + 2;
+
+			w[i] = strlen(lb) > (lu > 2 ? lu : 0) ? strlen(lb) : lu;
+		}
+		o.wm = w;
+		flat_body(&F, d, name, &o);
+		o.wm = NULL;
+		o.w = w;
+		for (i = 0; i < F.ncol; i++)
+			fprintf(f, "%s%*s", i ? "  " : "",  (int)w[i],
+				F.col[i].label ? F.col[i].label : flat_key(&F, i, kb, sizeof kb));
+		fputc('\n', f);
+		for (i = 0; i < F.ncol; i++) {
+			char ub[64];
+			const char *us = flat_unit(&F.col[i], u);
+
+			snprintf(ub, sizeof ub, *us ? "[%s]" : "%s", us);
+			fprintf(f, "%s%*s", i ? "  " : "", (int)w[i], ub);
+		}
+		fputc('\n', f);
+		flat_body(&F, d, name, &o);
+		free(w);
+	}
+	flat_free(&F);
+	return 0;
+}
+
+bool bc_doc_has_table(const struct bc_doc *d, const char *name)
+{
+	struct flat F;
+	int rc;
+
+	if (is_summary(name))
+		return true;
+	if (strlen(name) >= BC_TABLE_NAME_MAX)
+		return false;
+	rc = flat_collect(&F, d, name);
+	flat_free(&F);
+	return rc == 0;
+}
+
+static void names_add(char *buf, size_t len, const char *path)
+{
+	size_t n = strlen(buf);
+	const char *p;
+
+	/* each path once */
+	for (p = buf; (p = strstr(p, path)) != NULL; p += strlen(path))
+		if ((p == buf || p[-1] == ' ') && (p[strlen(path)] == ',' || p[strlen(path)] == '\0'))
+			return;
+	if (n + 1 < len)
+		snprintf(buf + n, len - n, "%s%s", n ? ", " : "", path);
+}
+
+static void names_walk(const struct bc_doc *d, const struct bc_onode *obj, const char *prefix, bool root, char *buf,
+		       size_t len)
+{
+	const struct bc_onode *c, *el;
+	char path[BC_TABLE_NAME_MAX];
+
+	for (c = obj->child; c; c = c->next) {
+		if (c->json_only || !c->key || (c->t != BC_O_ARR && c->t != BC_O_OBJ))
+			continue;
+		keycat(path, prefix, c->key, NULL);
+		if (c->t == BC_O_OBJ) {
+			char pre[BC_TABLE_NAME_MAX];
+
+			keycat(pre, path, ".", NULL);
+			names_walk(d, c, pre, root, buf, len);
+			continue;
+		}
+		if (c->child && c->child->t != BC_O_OBJ)
+			continue;
+		if (group_key(c->key) && !root)
+			continue;
+		names_add(buf, len, path);
+		for (el = c->child; el; el = el->next)
+			if (naming(el)) {
+				char pre[BC_TABLE_NAME_MAX];
+
+				keycat(pre, path, ".", NULL);
+				names_walk(d, el, pre, false, buf, len);
+			}
+	}
+}
+
+void bc_doc_table_names(const struct bc_doc *d, char *buf, size_t len)
+{
+	if (!len)
+		return;
+	buf[0] = '\0';
+	names_walk(d, &d->root, "", true, buf, len);
+	names_add(buf, len, "summary");
 }
 
 int bc_doc_write(FILE *f, const struct bc_doc *d, enum bc_format fmt, enum bc_units u)
 {
-	int first;
+	const char *name = d->pick ? d->pick : d->main_table ? d->main_table : "rows";
 
 	if (d->oom)
 		return -1;
@@ -663,18 +1137,119 @@ int bc_doc_write(FILE *f, const struct bc_doc *d, enum bc_format fmt, enum bc_un
 		fputc('\n', f);
 		break;
 	case BC_FMT_TABLE:
+		if (d->pick)
+			return flat_write(f, d, d->pick, u, false);
 		table_obj(f, &d->root, u, 0);
 		break;
 	case BC_FMT_CSV:
-		if (csv_tables(f, &d->root, u, 0) == 0) {
-			first = 1;
-			csv_scalars(f, &d->root, u, "", true, &first);
-			fputs("\r\n", f);
-			first = 1;
-			csv_scalars(f, &d->root, u, "", false, &first);
-			fputs("\r\n", f);
-		}
-		break;
+		if (!is_summary(name) && !bc_doc_has_table(d, name))
+			name = NULL;
+		return flat_write(f, d, name, u, true);
+	case BC_FMT_HTML: return -1; /* the report writes its own */
 	}
 	return 0;
+}
+
+/* ---- flattened tables for other writers (the report's HTML) ---- */
+
+struct bc_ftable {
+	struct flat F;
+};
+
+bool bc_doc_is_table(const struct bc_doc *d, const struct bc_onode *arr, bool at_root)
+{
+	if (arr->t != BC_O_ARR || (arr->child && arr->child->t != BC_O_OBJ) || !arr->key)
+		return false;
+	if (!group_key(arr->key))
+		return true;
+	/* per-axle arrays are column groups, but show's axles are its table */
+	return at_root && d->axles_table && strcmp(arr->key, "axles") == 0;
+}
+
+struct bc_ftable *bc_ftable_open(const struct bc_doc *d, const struct bc_onode *n, bool root)
+{
+	struct bc_ftable *t = calloc(1, sizeof *t);
+	const struct bc_onode *el;
+
+	if (!t)
+		return NULL;
+	t->F.d = d;
+	t->F.json_view = true;
+	t->F.collect = true;
+	if (n->t == BC_O_OBJ) {
+		flat_obj(&t->F, n, "", root, NULL);
+	} else {
+		for (el = n->child; el; el = el->next) {
+			t->F.hint = 0;
+			if (el->t == BC_O_OBJ)
+				flat_obj(&t->F, el, "", false, NULL);
+		}
+	}
+	t->F.collect = false;
+	t->F.cell = calloc(t->F.ncol ? t->F.ncol : 1, sizeof *t->F.cell);
+	if (!t->F.cell || t->F.oom) {
+		bc_ftable_close(t);
+		return NULL;
+	}
+	return t;
+}
+
+size_t bc_ftable_ncol(const struct bc_ftable *t)
+{
+	return t->F.ncol;
+}
+
+const char *bc_ftable_key(const struct bc_ftable *t, size_t i)
+{
+	return t->F.col[i].key;
+}
+
+const char *bc_ftable_unit(const struct bc_ftable *t, size_t i, enum bc_units u)
+{
+	return flat_unit(&t->F.col[i], u);
+}
+
+void bc_ftable_fill(struct bc_ftable *t, const struct bc_onode *row, bool root)
+{
+	memset(t->F.cell, 0, t->F.ncol * sizeof *t->F.cell);
+	t->F.hint = 0;
+	flat_obj(&t->F, row, "", root, NULL);
+}
+
+enum bc_fcell bc_ftable_cell(const struct bc_ftable *t, size_t i, enum bc_units u, char *text, size_t tl, char *value,
+			     size_t vl)
+{
+	const struct fcol *fc = &t->F.col[i];
+	const struct bc_onode *n = t->F.cell[i];
+
+	flat_cell(&t->F, text, tl, fc, n, u, false);
+	value[0] = '\0';
+	if (!n)
+		return BC_FC_NULL;
+	if (fc->kind != FK_NODE) {
+		flat_cell(&t->F, value, vl, fc, n, u, true);
+		return BC_FC_TEXT;
+	}
+	switch (n->t) {
+	case BC_O_NUM:
+		if (!isfinite(n->num))
+			return BC_FC_NULL;
+		bc_fmt_double(value, vl, n->num);
+		return BC_FC_NUM;
+	case BC_O_BOOL: snprintf(value, vl, "%s", n->b ? "true" : "false"); return BC_FC_BOOL;
+	case BC_O_STR:
+		if (!n->str)
+			return BC_FC_NULL;
+		snprintf(value, vl, "%s", n->str);
+		return BC_FC_TEXT;
+	default: return BC_FC_NULL;
+	}
+}
+
+void bc_ftable_close(struct bc_ftable *t)
+{
+	if (!t)
+		return;
+	flat_free(&t->F);
+	free(t);
 }

@@ -1,4 +1,5 @@
 #include <errno.h>
+#include <inttypes.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -314,8 +315,110 @@ static int absolute_temperature(const char *s, double x, const char *p, double *
 	return 0;
 }
 
+/* k when f is 10^k (to 1e-12: N/mm^2 is 1e6), else BC_QDEC_NOT_P10. */
+int bc_quantity_pow10(double f)
+{
+	int k;
+
+	if (!(f > 0))
+		return BC_QDEC_NOT_P10;
+	k = (int)floor(log10(f) + 0.5);
+	if (k < -30 || k > 30 || fabs(f / pow(10, k) - 1) > 1e-12)
+		return BC_QDEC_NOT_P10;
+	return k;
+}
+
+/* The number text s[0..n) with its decimal point shifted by k places, read
+ * once (correctly rounded). */
+static double shift_decimal(const char *s, size_t n, int k)
+{
+	char buf[160];
+	const char *e = memchr(s, 'e', n);
+	size_t mn;
+	long ex = 0;
+
+	if (!e)
+		e = memchr(s, 'E', n);
+	mn = e ? (size_t)(e - s) : n;
+	if (e)
+		ex = strtol(e + 1, NULL, 10);
+	if (mn > 120)
+		mn = 120;
+	snprintf(buf, sizeof buf, "%.*se%ld", (int)mn, s, ex + k);
+	return strtod(buf, NULL);
+}
+
+/* The decimal m 10^e of the number text s[0..n) (exact when it has at most
+ * 18 significant digits). */
+static void scan_decimal(const char *s, size_t n, struct bc_qdec *d)
+{
+	size_t i = 0;
+	int digits = 0;
+	bool neg = false, frac = false;
+	int64_t m = 0;
+	int e = 0;
+
+	d->exact = true;
+	if (i < n && (s[i] == '+' || s[i] == '-'))
+		neg = s[i++] == '-';
+	for (; i < n && (is_digit(s[i]) || s[i] == '.'); i++) {
+		if (s[i] == '.') {
+			frac = true;
+			continue;
+		}
+		if (m == 0 && s[i] == '0') {
+			if (frac)
+				e--;
+			continue;
+		}
+		if (digits >= 18) {
+			d->exact = false;
+			if (!frac)
+				e++;
+			continue;
+		}
+		m = m * 10 + (s[i] - '0');
+		digits++;
+		if (frac)
+			e--;
+	}
+	if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+		long x = strtol(s + i + 1, NULL, 10);
+
+		if (x > 400 || x < -400)
+			d->exact = false;
+		else
+			e += (int)x;
+	}
+	while (m != 0 && m % 10 == 0) {
+		m /= 10;
+		e++;
+	}
+	d->m = neg ? -m : m;
+	d->e = e;
+}
+
+double bc_qdec_value(const struct bc_qdec *d, int64_t i, bool si)
+{
+	char buf[64];
+	int64_t mi = d->m * i;
+
+	if (si && d->p10 != BC_QDEC_NOT_P10) {
+		snprintf(buf, sizeof buf, "%" PRId64 "e%d", mi, d->e + d->p10);
+		return strtod(buf, NULL);
+	}
+	snprintf(buf, sizeof buf, "%" PRId64 "e%d", mi, d->e);
+	return si ? strtod(buf, NULL) * d->factor : strtod(buf, NULL);
+}
+
 int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
 		      size_t whylen)
+{
+	return bc_quantity_parse_dec(s, want, flags, out, NULL, why, whylen);
+}
+
+int bc_quantity_parse_dec(const char *s, struct bc_dim want, unsigned flags, double *out, struct bc_qdec *dec,
+			  char *why, size_t whylen)
 {
 	double x, factor;
 	size_t used;
@@ -355,6 +458,11 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 	}
 	if (bc_dim_eq(want, BC_DIM_TEMPERATURE))
 		return absolute_temperature(s, x, p, out, why, whylen);
+	if (dec) {
+		scan_decimal(s, used, dec);
+		dec->factor = 1;
+		dec->p10 = 0;
+	}
 	if (*p == '\0') {
 		/* a bare number is in SI base units of the key's dimension */
 		if (!(fabs(x) <= BC_QTY_MAX)) {
@@ -366,8 +474,19 @@ int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double 
 	}
 	if (parse_units(p, mass_ctx, &got, &factor, why, whylen) != 0)
 		return -1;
-	x *= factor;
+	if (dec) {
+		dec->factor = factor;
+		dec->p10 = bc_quantity_pow10(factor);
+	}
+	/* a power-of-ten unit shifts the decimal point (0.035 bar is 3500 Pa,
+	 * not 3500.0000000000005); any other is one multiplication (SPEC 4.18) */
+	if (bc_quantity_pow10(factor) != BC_QDEC_NOT_P10)
+		x = shift_decimal(s, used, bc_quantity_pow10(factor));
+	else
+		x *= factor;
 	if (!bc_dim_eq(got, want)) {
+		if (dec)
+			dec->m = 0, dec->exact = false; /* converted: no decimal in a unit of the key */
 		if ((flags & BC_QF_WEIGHT_AS_MASS) && bc_dim_eq(got, BC_DIM_FORCE)) {
 			x /= BC_G0;
 		} else if ((flags & BC_QF_MASS_AS_WEIGHT) && bc_dim_eq(got, BC_DIM_MASS)) {

@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 /* Exponents of length, mass, time, plane angle and temperature. */
 struct bc_dim {
@@ -45,6 +46,26 @@ int bc_number_scan(const char *s, double *out, size_t *used);
  * returns -1 and writes a message (without position) into why. */
 int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
 		      size_t whylen);
+
+/* A value's decimal as written (SPEC 4.18): m 10^e in the written unit,
+ * whose SI factor is factor (10^p10 when a power of ten). */
+#define BC_QDEC_NOT_P10 (-1000)
+struct bc_qdec {
+	int64_t m;
+	int e;
+	double factor;
+	int p10;
+	bool exact; /* m, e hold the text (at most 18 significant digits) */
+};
+/* k when f is 10^k (to 1e-12), else BC_QDEC_NOT_P10. */
+int bc_quantity_pow10(double f);
+/* bc_quantity_parse that also fills *dec (NULL: not wanted). */
+int bc_quantity_parse_dec(const char *s, struct bc_dim want, unsigned flags, double *out, struct bc_qdec *dec,
+			  char *why, size_t whylen);
+/* i times the decimal: in the written unit, or in SI (si) as the unit parser
+ * reads it: a power-of-ten unit shifts the decimal point, any other is one
+ * multiplication. */
+double bc_qdec_value(const struct bc_qdec *d, int64_t i, bool si);
 
 /* Factor of one unit symbol to SI (for tests and writers); 0 when unknown. */
 double bc_unit_factor(const char *sym, bool mass_context);

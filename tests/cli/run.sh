@@ -590,7 +590,7 @@ expect_usage no-value "option '--speed' needs a value" stop vehicles/gillespie-c
 expect_usage no-format-value "option '-f' needs a value" show vehicles/gillespie-car.yaml -f
 expect_usage repeated "--speed: given twice" stop vehicles/gillespie-car.yaml --speed 1mph --speed 2mph --decel 1g
 expect_usage unknown-opt "unknown option '--sped'" stop vehicles/gillespie-car.yaml --sped 3
-expect_usage bad-format "expected table, csv or json" show vehicles/gillespie-car.yaml -f xml
+expect_usage bad-format "expected auto, table, csv or json" show vehicles/gillespie-car.yaml -f xml
 expect_usage bad-units "expected si or us" show vehicles/gillespie-car.yaml -u imperial
 expect_usage bad-load "did you mean 'gvwr'" show vehicles/gillespie-car.yaml --load gvrw
 expect_usage speed-dim "--speed: expected a speed, got a length" stop vehicles/gillespie-car.yaml --speed 100m --decel 1g
@@ -1081,7 +1081,7 @@ bc stop $GC --speed 60mph --mu 0.8 >"$T/st.txt"
 grep -q "Application pressure\|Axles" "$T/st.txt" && bad "stop table gained lines without a limit" || ok
 bc stop $GC --speed 60mph --mu 0.8 -f csv >"$T/st.csv"
 grep -q "application_pressure\|limited_by" "$T/st.csv" && bad "stop CSV gained columns without a limit" || ok
-bc stop $MT --speed 25km/h --mu 0.9 $SUP >"$T/stl.txt"
+bc stop $MT --speed 25km/h --mu 0.9 $SUP -f table >"$T/stl.txt"
 grep -q "Pressure the system can make  *860.0 kPa" "$T/stl.txt" && ok || bad "stop table with a limit: $(cat "$T/stl.txt")"
 # partial failure (FMVSS 105 S5.1.2.1, 150 lb): the Surrey car, laden,
 # front failed: the rear alone at 13.01 MPa (150 lb through the saturated
@@ -1223,7 +1223,7 @@ run_json air-n20 "$T/air20.json" air $MT --applications 20
 jstr air-n20 "$T/air20.json" rows.19.application 20
 jstr air-n20 "$T/air20.json" spring_apply_application 15
 # the table and CSV
-bc air $MT >"$T/air.txt" 2>"$T/err"
+bc air $MT -f table >"$T/air.txt" 2>"$T/err"
 grep -q '^V_r / V_c  *13\.56$' "$T/air.txt" && grep -q '^Reservoir below the warning pressure after application  *7$' "$T/air.txt" &&
 	grep -q '^Reservoir below the spring-apply pressure after application  *15$' "$T/air.txt" &&
 	grep -q '^FMVSS 121 S5\.1\.2\.1 volume ratio met  *yes$' "$T/air.txt" &&
@@ -1232,7 +1232,7 @@ grep -q '^V_r / V_c  *13\.56$' "$T/air.txt" && grep -q '^Reservoir below the war
 bc air $MT -f csv >"$T/air.csv"
 [ "$(head -1 "$T/air.csv" | tr -d '\r')" = "application,application_pressure [kPa],reservoir_pressure [kPa],z [g]" ] &&
 	[ "$(wc -l <"$T/air.csv")" -eq 16 ] && ok || bad "air csv: $(head -2 "$T/air.csv")"
-bc air $MT -u us >"$T/airus.txt" && grep -q '^Chamber volume V_c (all brakes)  *540\.0 in^3$' "$T/airus.txt" && ok || bad "air -u us: $(cat "$T/airus.txt")"
+bc air $MT -u us -f table >"$T/airus.txt" && grep -q '^Chamber volume V_c (all brakes)  *540\.0 in^3$' "$T/airus.txt" && ok || bad "air -u us: $(cat "$T/airus.txt")"
 # no chamber volumes: the reservoir stays at the supply for all 100 rows, no ratio, a warning
 bc air $MT --set brakes.front.chamber_volume=0 --set brakes.rear.chamber_volume=0 -f json >"$T/air0.json" 2>"$T/err" && ok || bad "air Vc = 0: exit $?"
 jstr air-vc0 "$T/air0.json" volume_ratio null
@@ -2150,7 +2150,7 @@ jcheck "pcbrake depth" "$T/tp.json" axles.0.surface.penetration_depth 0.00851 0.
 jstr "pcbrake semi-infinite" "$T/tp.json" axles.0.surface.semi_infinite_valid true
 jstr "pcbrake rear no surface keys" "$T/tp.json" axles.1.surface null
 jcheck "pcbrake ambient 100 degF" "$T/tp.json" ambient_temperature 310.92777777777775 1e-9
-bc thermal $TPC --speed 117.28ft/s --decel 0.8g --slip 0.08 -u us >"$T/tp.txt" 2>&1 && grep -q 'T surface' "$T/tp.txt" &&
+bc thermal $TPC --speed 117.28ft/s --decel 0.8g --slip 0.08 -u us -f table >"$T/tp.txt" 2>&1 && grep -q 'T surface' "$T/tp.txt" &&
 	grep -q '\[degF\]' "$T/tp.txt" && grep -q '527\.1' "$T/tp.txt" && ok || bad "pcbrake -u us: $(head -3 "$T/tp.txt")"
 # repeated stops: T_n - T_amb = dT (1 - e^{-n beta}) / (1 - e^{-beta}), dT 50 K, beta 0.1
 run_json "thermal repeated" "$T/tr.json" thermal $TRP --speed 31.6227766016838m/s --decel 10m/s^2 --stops 50 --interval 600 --every 600
@@ -2351,7 +2351,7 @@ jcheck "rear-first lockups a year" "$T/ly.json" rear_first_lockups_per_year \
 	"$(awk -v p="$($JGET "$T/ly.json" p_rear_first_per_application)" 'BEGIN { printf "%.12g", p * 15000 }')" 1e-9
 # 15 lockups a year (p = 0.001 on Fig 3.16's use) is one in 3.5 weeks
 bc efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
-	--applications-per-mile "$(awk 'BEGIN { printf "%.17g", 15 / (0.01557 * 10000) }')" >"$T/ly.txt" 2>&1
+	--applications-per-mile "$(awk 'BEGIN { printf "%.17g", 15 / (0.01557 * 10000) }')" -f table >"$T/ly.txt" 2>&1
 grep -q 'Lockups a year, any wheel *15.00$' "$T/ly.txt" && grep -q 'one in 3.5 weeks' "$T/ly.txt" && ok ||
 	bad "15 lockups a year: $(grep -i lockups "$T/ly.txt")"
 run_json "miles a year" "$T/ly2.json" efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
@@ -2407,5 +2407,140 @@ grep -v '^#' tests/cli/data/thermal-pcbrake.yaml >"$T/nohc.yaml"
 run_json "no header comment" "$T/nohc.json" show "$T/nohc.yaml"
 jstr "no header comment" "$T/nohc.json" header_comment null
 run_json "review keys" "$T/rk.json" show $GC --set 'review={stop_speeds: [30 km/h, 60 mph], booster: {target_decel: 0.8 g, pedal_force: 290 N}}'
+# ---- SPEC 4.18: -f auto, RFC 4180 CSV, --table ----
+T6=vehicles/truck-6x4.yaml
+# piped output is -f csv byte for byte; on a terminal (script's pty) -f table
+for args in "efficiency $GC" "ideal $GC --all-loads" "stop $GC --speed 100km/h --mu 0.8" "show $T6" "check $SU"; do
+	# shellcheck disable=SC2086
+	bc $args >"$T/auto.out" 2>/dev/null
+	bc $args -f csv 2>/dev/null | cmp -s - "$T/auto.out" && ok || bad "piped $args is not -f csv"
+done
+if command -v script >/dev/null 2>&1; then
+	script -qc "$BC efficiency $GC" /dev/null </dev/null | tr -d '\r' >"$T/pty.out"
+	bc efficiency $GC -f table | cmp -s - "$T/pty.out" && ok || bad "efficiency on a pty is not -f table: $(head -3 "$T/pty.out")"
+	script -qc "$BC efficiency $GC -f auto" /dev/null </dev/null | tr -d '\r' | cmp -s - "$T/pty.out" && ok || bad "-f auto on a pty"
+fi
+# csv_shape FILE: CRLF on every record, no blank record, each with the header's
+# number of fields (quoted commas are one field)
+csv_shape() {
+	awk 'BEGIN { bad = 0 }
+	{ if (substr($0, length($0), 1) != "\r") { bad = 1; print "no CRLF on record " NR; exit 1 }
+	  line = substr($0, 1, length($0) - 1)
+	  if (line == "") { print "blank record " NR; bad = 1; exit 1 }
+	  n = 1; q = 0
+	  for (i = 1; i <= length(line); i++) { ch = substr(line, i, 1); if (ch == "\"") q = !q; else if (ch == "," && !q) n++ }
+	  if (NR == 1) nf = n; else if (n != nf) { print "record " NR " has " n " fields, the header " nf; bad = 1; exit 1 } }
+	END { exit bad }' "$1"
+}
+for args in "efficiency $GC" "efficiency $GC --vs-mu" "ideal $GC --all-loads" "check $SU" "check $GC --standard ece-r13h" \
+	"proportion $GC" "show $GC" "show $T6" "efficiency $T6" "ideal $T6" "efficiency vehicles/tractor-semitrailer-3s2.yaml --vs-mu" \
+	"stop $T6 --speed 60km/h --mu 0.8" "booster $SU --target-decel 0.8g --pedal-force 290N" "bias vehicles/polito-fsae.yaml" "air $MT" \
+	"check --list" "retarder $MT"; do
+	# shellcheck disable=SC2086
+	bc $args -f csv >"$T/shape.csv" 2>/dev/null
+	[ -s "$T/shape.csv" ] && csv_shape "$T/shape.csv" >"$T/shape.err" && ok || bad "CSV of $args is not one RFC 4180 table: $(cat "$T/shape.err")"
+done
+# nested tables flattened with their naming columns
+bc ideal $GC --all-loads -f csv >"$T/ia.csv"
+[ "$(head -1 "$T/ia.csv" | cut -d, -f1-2)" = "load,z [g]" ] && [ "$(grep -c '^gvwr,' "$T/ia.csv")" = 25 ] &&
+	[ "$(grep -c '^lightly_loaded,' "$T/ia.csv")" = 25 ] && [ "$(wc -l <"$T/ia.csv")" = 51 ] && ok || bad "ideal --all-loads CSV: $(head -2 "$T/ia.csv")"
+bc check $SU -f csv >"$T/ck2.csv"
+head -1 "$T/ck2.csv" | grep -q '^standard,name,clause,' && grep -q '^ece-r13h,' "$T/ck2.csv" && grep -q '^fmvss105-gillespie,' "$T/ck2.csv" &&
+	ok || bad "check over the file's standards: $(head -2 "$T/ck2.csv")"
+grep -q '"R13-H Annex 5, 3.1.2"' "$T/ck2.csv" && ok || bad "a comma in a field is quoted"
+# CSV records equal the JSON table they flatten; an N-axle file's with a column group per axle
+bc efficiency $T6 -f csv >"$T/e6.csv"
+bc efficiency $T6 -f json >"$T/e6.json"
+head -1 "$T/e6.csv" | grep -q 'axles.steer.pressure \[kPa\],axles.steer.force \[N\],axles.steer.load \[N\],axles.steer.braking_coefficient,axles.drive1.pressure' &&
+	ok || bad "6x4 efficiency CSV column groups: $(head -1 "$T/e6.csv")"
+[ "$(($(wc -l <"$T/e6.csv") - 1))" = "$($JGET "$T/e6.json" rows | grep -c '"pressure_front"')" ] && ok || bad "6x4 CSV and JSON rows"
+col=$(head -1 "$T/e6.csv" | tr ',' '\n' | grep -n '^axles.drive1.force' | cut -d: -f1)
+jstr "6x4 CSV = JSON drive1 force" "$T/e6.json" rows.4.axles.1.force "$(sed -n 6p "$T/e6.csv" | cut -d, -f"$col")"
+col=$(head -1 "$T/e6.csv" | tr ',' '\n' | grep -n '^f_drive2$' | cut -d: -f1)
+jstr "6x4 CSV = JSON f_drive2" "$T/e6.json" rows.2.f_drive2 "$(sed -n 4p "$T/e6.csv" | cut -d, -f"$col")"
+# a two-axle file's axles (its front/rear keys again) are not flattened
+bc efficiency $GC -f csv | head -1 | grep -q 'axles\.' && bad "two-axle CSV flattened its axles" || ok
+# --table NAME: one table, CSV or aligned
+bc show $T6 --table axles -f csv >"$T/tax.csv"
+[ "$(wc -l <"$T/tax.csv")" = 4 ] && head -1 "$T/tax.csv" | grep -q '^axle,group,' && ok || bad "show --table axles: $(head -1 "$T/tax.csv")"
+bc show $GC --table summary -f csv >"$T/tsum.csv"
+[ "$(wc -l <"$T/tsum.csv")" = 2 ] && head -1 "$T/tsum.csv" | grep -q '^name,' && ok || bad "show --table summary: $(cat "$T/tsum.csv")"
+bc ideal $GC --all-loads --table loads.rows -f table >"$T/tlr.txt"
+head -1 "$T/tlr.txt" | grep -q '^ *load  *z ' && [ "$(wc -l <"$T/tlr.txt")" = 52 ] && ok || bad "-f table --table loads.rows: $(head -3 "$T/tlr.txt")"
+expect_usage "unknown --table" "its tables: rows, summary" efficiency $GC --table nosuch
+expect_usage "unknown --table, nested" "loads.rows" ideal $GC --all-loads --table rows
+bc efficiency $GC --table rows -f json | cmp -s - "$T/ly.json" && bad "--table changed JSON?" || ok
+bc efficiency $GC -f json >"$T/ej1.json"; bc efficiency $GC -f json --table rows | cmp -s - "$T/ej1.json" && ok || bad "--table moves JSON"
+# stop --mu's surface in every format
+bc stop $GC --speed 100km/h --mu 0.81 -f csv | head -1 | grep -q '^load,mode,mu,' && ok || bad "stop CSV mu column"
+bc stop $GC --speed 100km/h --mu 0.81 -f table | grep -q '^Surface friction  *0.810$' && ok || bad "stop table mu line"
+# ---- SPEC 4.18: grid values are decimals; round default grids ----
+# gcol FILE N: column N of the CSV's records, one per line
+gcol() { tail -n +2 "$1" | tr -d '\r' | cut -d, -f"$2" | tr '\n' ' ' | sed 's/ $//'; }
+bc efficiency $GC -f csv >"$T/g1.csv"
+[ "$(gcol "$T/g1.csv" 1)" = "500 1000 1500 2000 2500 3000 3500 4000 4500 5000 5500 6000 6500" ] && ok || bad "Gillespie default grid si: $(gcol "$T/g1.csv" 1)"
+bc efficiency $GC -f csv -u us >"$T/g2.csv"
+[ "$(gcol "$T/g2.csv" 1)" = "$(seq -s ' ' 50 50 950)" ] && ok || bad "Gillespie default grid us: $(gcol "$T/g2.csv" 1)"
+run_json "Gillespie locked on mu 1" "$T/g1.json" efficiency $GC --vs-mu --mu-step 1 --mu-max 1
+jcheck "every axle locked on mu 1" "$T/g1.json" rows.0.lock_pressure_front 6220310 10
+bc efficiency $MT -f csv >"$T/g3.csv"
+[ "$(gcol "$T/g3.csv" 1)" = "$(seq -s ' ' 50 50 850)" ] && ok || bad "mining default grid si: $(gcol "$T/g3.csv" 1)"
+bc efficiency $MT -f csv -u us >"$T/g4.csv"
+[ "$(gcol "$T/g4.csv" 1)" = "$(seq -s ' ' 10 10 120)" ] && ok || bad "mining default grid us: $(gcol "$T/g4.csv" 1)"
+bc efficiency $GC -f csv -u us --pressure-step 100psi --pressure-max 700psi >"$T/g5.csv"
+[ "$(gcol "$T/g5.csv" 1)" = "100 200 300 400 500 600 700" ] && ok || bad "Gillespie's table 100..700 psi: $(gcol "$T/g5.csv" 1)"
+bc efficiency $GC -f json --pressure-step 100psi --pressure-max 700psi >"$T/g5.json"
+bc stop $GC --speed 60mph --pressure 500psi -f json >"$T/g5s.json"
+jstr "row 5 of 100psi is --pressure 500psi" "$T/g5.json" rows.4.pressure_front "$($JGET "$T/g5s.json" application_pressure)"
+bc ideal $SU -f csv >"$T/g6.csv"
+[ "$(gcol "$T/g6.csv" 1)" = "0 0.05 0.1 0.15 0.2 0.25 0.3 0.35 0.4 0.45 0.5 0.55 0.6 0.65 0.7 0.75 0.8 0.85 0.9 0.95 1 1.05 1.1 1.15 1.2" ] &&
+	ok || bad "Surrey z grid: $(gcol "$T/g6.csv" 1)"
+bc booster $SU --target-decel 0.8g --pedal-force 290N -f csv | tail -n +2 | cut -d, -f1 | tr -d '\r' | grep -v '\.' >"$T/g7"
+[ "$(tr '\n' ' ' <"$T/g7")" = "$(seq -s ' ' 0 25 500) " ] && ok || bad "booster grid si: $(tr '\n' ' ' <"$T/g7")"
+bc booster $SU --target-decel 0.8g --pedal-force 290N -f csv -u us | tail -n +2 | cut -d, -f1 | tr -d '\r' | grep -v '\.' >"$T/g8"
+[ "$(tr '\n' ' ' <"$T/g8")" = "$(seq -s ' ' 0 10 120) " ] && ok || bad "booster grid us: $(tr '\n' ' ' <"$T/g8")"
+bc bias vehicles/polito-fsae.yaml -f csv >"$T/g9.csv"
+[ "$(gcol "$T/g9.csv" 1)" = "$(seq -s ' ' 0 10 200)" ] && ok || bad "bias grid si: $(gcol "$T/g9.csv" 1)"
+bc bias vehicles/polito-fsae.yaml -f csv -u us >"$T/g10.csv"
+[ "$(gcol "$T/g10.csv" 1)" = "$(seq -s ' ' 0 10 130)" ] && ok || bad "bias grid us: $(gcol "$T/g10.csv" 1)"
+run_json "0.035 bar" "$T/g11.json" efficiency $GC --pressure-step 0.035bar --pressure-max 0.1bar
+jstr "0.035 bar is 3500 Pa" "$T/g11.json" rows.0.pressure_front 3500
+jstr "2 x 0.035 bar is 7000 Pa" "$T/g11.json" rows.1.pressure_front 7000
+bc efficiency $GC --pressure-step 0.7bar --pressure-max 2.1bar -f csv >"$T/g12.csv"
+[ "$(gcol "$T/g12.csv" 1)" = "70 140 210" ] && ok || bad "0.7 bar steps: $(gcol "$T/g12.csv" 1)"
+bc efficiency $GC --vs-mu --mu-step 0.1 -f csv >"$T/g13.csv"
+[ "$(gcol "$T/g13.csv" 1)" = "0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1" ] && ok || bad "mu grid: $(gcol "$T/g13.csv" 1)"
+bc stop $GC --speed 123km/h --mu 0.8 -f csv >"$T/g14.csv"
+[ "$(gcol "$T/g14.csv" 5)" = 123 ] && ok || bad "a typed speed prints back: $(gcol "$T/g14.csv" 5)"
+# property: random steps in random units print as their decimals in CSV and
+# JSON (the SI value: the decimal point shifted, or one multiplication)
+for spec in "0.3:kPa:1000:si" "0.035:bar:100000:si" "7:psi:6894.757293168361:us" "12.5:psi:6894.757293168361:us" "0.15:MPa:1000000:si" "3:kPa:1000:si"; do
+	IFS=: read -r st un fac us <<EOF
+$spec
+EOF
+	bc efficiency $GC --pressure-step "$st$un" --pressure-max "$(awk -v s="$st" 'BEGIN { print s * 9 }')$un" -u "$us" -f csv >"$T/gp.csv"
+	bc efficiency $GC --pressure-step "$st$un" --pressure-max "$(awk -v s="$st" 'BEGIN { print s * 9 }')$un" -f json >"$T/gp.json"
+	dunit=$(head -1 "$T/gp.csv" | cut -d, -f1 | sed 's/.*\[\(.*\)\].*/\1/')
+	i=1; okp=1
+	while [ $i -le 9 ]; do
+		want=$(awk -v s="$st" -v i=$i -v f="$fac" -v u="$un" -v d="$dunit" 'BEGIN {
+			# the decimal i x step, exactly: scaled integers
+			n = split(s, p, "."); dp = n > 1 ? length(p[2]) : 0; m = (p[1] p[2]) * i
+			x = m / 10 ^ dp
+			if (u == d) { printf "%.17g", x; exit }
+			if (u == "bar") { printf "%.17g", (m "e" (2 - dp)) + 0; exit } if (u == "MPa") { printf "%.17g", (m "e" (3 - dp)) + 0; exit }
+			printf "%.17g", x }')
+		got=$(sed -n "$((i + 1))p" "$T/gp.csv" | cut -d, -f1 | tr -d '\r')
+		[ "$(awk -v a="$got" 'BEGIN { printf "%.17g", a }')" = "$want" ] || { okp=0; echo "row $i: $got, want $want ($spec)"; }
+		# JSON's SI: the decimal read as the unit parser reads it
+		wsi=$(awk -v s="$st" -v i=$i -v f="$fac" -v u="$un" 'BEGIN {
+			n = split(s, p, "."); dp = n > 1 ? length(p[2]) : 0; m = (p[1] p[2]) * i
+			if (u == "psi") printf "%.17g", (m / 10 ^ dp) * f; else printf "%.17g", (m "e" (log(f) / log(10) - dp)) + 0 }')
+		gsi=$($JGET "$T/gp.json" rows.$((i - 1)).pressure_front)
+		[ "$(awk -v a="$gsi" 'BEGIN { printf "%.17g", a }')" = "$wsi" ] || { okp=0; echo "JSON row $i: $gsi, want $wsi ($spec)"; }
+		i=$((i + 1))
+	done
+	[ $okp = 1 ] && ok || bad "grid $spec prints its decimals"
+done
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -172,6 +172,106 @@ START_TEST(fast_format_matches_oracle)
 }
 END_TEST
 
+/* SPEC 4.18's flattening: a nested table leads with its enclosing arrays'
+ * naming members; per-axle arrays are column groups; columns are the union
+ * over the rows in first-seen order (a row without one: empty); plain
+ * arrays join with ';'; lock_order joins its names. */
+START_TEST(csv_flattening)
+{
+	struct bc_doc d;
+	struct bc_onode *loads, *ld, *rows, *row, *ax, *a, *lo, *pl;
+	char *s, names[256];
+
+	bc_doc_init(&d);
+	loads = bc_out_arr(&d, &d.root, "loads", "Loads");
+	for (int l = 0; l < 2; l++) {
+		ld = bc_out_row(&d, loads);
+		bc_out_str(&d, ld, "load", "Load", l ? "unladen" : "laden");
+		rows = bc_out_arr(&d, ld, "rows", "Rows");
+		for (int i = 0; i < 2; i++) {
+			row = bc_out_row(&d, rows);
+			bc_out_num(&d, row, "z", "z", BC_Q_Z, 3, 0.5 * i);
+			if (l == 1 && i == 1)
+				bc_out_num(&d, row, "extra", "extra", BC_Q_NONE, 3, 7);
+			ax = bc_out_arr(&d, row, "axles", "axles");
+			for (int j = 0; j < 2; j++) {
+				a = bc_out_row(&d, ax);
+				bc_out_str(&d, a, "name", "axle", j ? "drive" : "steer");
+				bc_out_num(&d, a, "load", "load", BC_Q_FORCE, 1, 1000.0 * (j + 1));
+			}
+			lo = bc_out_arr(&d, row, "lock_order", "lock order");
+			a = bc_out_row(&d, lo);
+			bc_out_str(&d, a, "name", "axle", "drive");
+			a = bc_out_row(&d, lo);
+			bc_out_str(&d, a, "name", "axle", "steer");
+			pl = bc_out_arr(&d, row, "list", "list");
+			bc_out_num(&d, pl, NULL, NULL, BC_Q_NONE, 1, 1);
+			bc_out_num(&d, pl, NULL, NULL, BC_Q_NONE, 1, 2.5);
+		}
+	}
+	d.main_table = "loads.rows";
+	s = render(&d, BC_FMT_CSV, BC_UNITS_SI);
+	ck_assert_str_eq(s, "load,z [g],axles.steer.load [N],axles.drive.load [N],lock_order,list,extra\r\n"
+			    "laden,0,1000,2000,drive;steer,1;2.5,\r\n"
+			    "laden,0.5,1000,2000,drive;steer,1;2.5,\r\n"
+			    "unladen,0,1000,2000,drive;steer,1;2.5,\r\n"
+			    "unladen,0.5,1000,2000,drive;steer,1;2.5,7\r\n");
+	free(s);
+	ck_assert(bc_doc_has_table(&d, "loads"));
+	ck_assert(bc_doc_has_table(&d, "loads.rows"));
+	ck_assert(bc_doc_has_table(&d, "summary"));
+	ck_assert(!bc_doc_has_table(&d, "rows"));
+	ck_assert(!bc_doc_has_table(&d, "loads.rows.z"));
+	bc_doc_table_names(&d, names, sizeof names);
+	ck_assert_str_eq(names, "loads, loads.rows, summary");
+	/* the enclosing array's naming column takes ARRAY.KEY when the table has that key */
+	d.main_table = "loads";
+	s = render(&d, BC_FMT_CSV, BC_UNITS_SI);
+	ck_assert_str_eq(s, "load\r\nladen\r\nunladen\r\n");
+	free(s);
+	/* --table: the aligned table of one flattened table */
+	d.pick = "loads.rows";
+	s = render(&d, BC_FMT_TABLE, BC_UNITS_SI);
+	ck_assert_ptr_nonnull(strstr(s, "   load      z"));
+	ck_assert_ptr_nonnull(strstr(s, "unladen"));
+	free(s);
+	bc_doc_free(&d);
+	/* an empty table: no row names its columns, so no record at all */
+	bc_doc_init(&d);
+	bc_out_arr(&d, &d.root, "rows", "Rows");
+	s = render(&d, BC_FMT_CSV, BC_UNITS_SI);
+	ck_assert_str_eq(s, "");
+	free(s);
+	bc_doc_free(&d);
+}
+END_TEST
+
+/* A grid coordinate in its grid unit (or a power-of-ten multiple) shows its
+ * decimal; in another unit the SI value converted. */
+START_TEST(grid_cells)
+{
+	struct bc_doc d;
+	struct bc_onode *arr, *row;
+	char *s;
+
+	bc_doc_init(&d);
+	d.grid_unit_si = PSI;
+	arr = bc_out_arr(&d, &d.root, "rows", "Rows");
+	row = bc_out_row(&d, arr);
+	bc_out_num(&d, row, "p", "p", BC_Q_PRESSURE, 1, 500 * PSI);
+	bc_out_grid(row);
+	bc_out_num(&d, row, "q", "q", BC_Q_PRESSURE, 1, 5 * (100 * PSI));
+	s = render(&d, BC_FMT_CSV, BC_UNITS_US);
+	ck_assert_str_eq(s, "p [psi],q [psi]\r\n500,500.00000000000006\r\n");
+	free(s);
+	s = render(&d, BC_FMT_CSV, BC_UNITS_SI);
+	/* kPa is no power-of-ten multiple of psi: the SI values converted */
+	ck_assert_ptr_nonnull(strstr(s, "p [kPa],q [kPa]\r\n3447.3786465841804,"));
+	free(s);
+	bc_doc_free(&d);
+}
+END_TEST
+
 Suite *output_suite(void);
 Suite *output_suite(void)
 {
@@ -183,6 +283,8 @@ Suite *output_suite(void)
 	tcase_add_test(t, table_rendering);
 	tcase_add_test(t, shortest_round_trip);
 	tcase_add_test(t, fast_format_matches_oracle);
+	tcase_add_test(t, csv_flattening);
+	tcase_add_test(t, grid_cells);
 	tcase_set_timeout(t, 120);
 	suite_add_tcase(s, t);
 	return s;

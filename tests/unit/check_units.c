@@ -1,6 +1,8 @@
 /* Units: every symbol against an independent factor, compound units, round
  * trips and errors. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "bc_core.h"
@@ -176,6 +178,72 @@ START_TEST(negative_zero_and_tiny)
 }
 END_TEST
 
+/* SPEC 4.18: a power-of-ten unit shifts the decimal point; any other unit is
+ * one multiplication; the decimal of a value as written. */
+/* Bit-equal doubles (the decimals are exact: no tolerance). */
+static int same(double a, double b)
+{
+	return memcmp(&a, &b, sizeof a) == 0;
+}
+
+START_TEST(decimal_shift)
+{
+	double x;
+	char why[128];
+	struct bc_qdec d;
+
+	ck_assert_int_eq(bc_quantity_parse("0.035bar", BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, 3500.0)); /* not 3500.0000000000005 */
+	ck_assert_int_eq(bc_quantity_parse("56mm", BC_DIM_LENGTH, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, strtod("0.056", NULL)));
+	ck_assert_int_eq(bc_quantity_parse("1.5e-3MPa", BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, 1500.0));
+	ck_assert_int_eq(bc_quantity_parse("-0.7bar", BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, -70000.0));
+	ck_assert_int_eq(bc_quantity_parse("500psi", BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, 500 * (0.45359237 * 9.80665 / (0.0254 * 0.0254))));
+	ck_assert_int_eq(bc_quantity_parse_dec("0.035bar", BC_DIM_PRESSURE, 0, &x, &d, why, sizeof why), 0);
+	ck_assert(d.m == 35 && d.e == -3 && d.p10 == 5 && d.exact);
+	for (int i = 1; i <= 1000; i++) {
+		char b[64];
+
+		snprintf(b, sizeof b, "%de-3bar", 35 * i);
+		ck_assert_int_eq(bc_quantity_parse(b, BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+		ck_assert(same(bc_qdec_value(&d, i, true), x));
+		ck_assert(same(bc_qdec_value(&d, i, true), 3500.0 * i));
+	}
+	ck_assert_int_eq(bc_quantity_parse_dec("100psi", BC_DIM_PRESSURE, 0, &x, &d, why, sizeof why), 0);
+	ck_assert(d.p10 == BC_QDEC_NOT_P10);
+	ck_assert_int_eq(bc_quantity_parse("500psi", BC_DIM_PRESSURE, 0, &x, why, sizeof why), 0);
+	ck_assert(same(bc_qdec_value(&d, 5, true), x));
+	ck_assert(same(bc_qdec_value(&d, 5, false), 500.0));
+	ck_assert_int_eq(bc_quantity_parse_dec("12.50km/h", BC_DIM_SPEED, 0, &x, &d, why, sizeof why), 0);
+	ck_assert(d.m == 125 && d.e == -1);
+	ck_assert_int_eq(bc_quantity_pow10(1e6), 6);
+	ck_assert_int_eq(bc_quantity_pow10(1 / (1e-3 * 1e-3)), 6);
+	ck_assert_int_eq(bc_quantity_pow10(3.6), BC_QDEC_NOT_P10);
+}
+END_TEST
+
+/* k x step as the decimal k x step: 3 x 0.1 is 0.3 */
+START_TEST(decimal_multiples)
+{
+	ck_assert(same(bc_decimal_multiple(0.1, 3), 0.3));
+	ck_assert(same(bc_decimal_multiple(0.05, 7), 0.35));
+	ck_assert(same(bc_decimal_multiple(0.003, 7), 0.021));
+	ck_assert(same(bc_decimal_multiple(1e-3, 18), 0.018));
+	ck_assert(same(bc_decimal_multiple(2.5, 4), 10.0));
+	for (long k = 0; k <= 100000; k += 7) {
+		char b[48];
+
+		snprintf(b, sizeof b, "%lde-4", 5 * k);
+		ck_assert(same(bc_decimal_multiple(0.0005, k), strtod(b, NULL)));
+	}
+	/* no short decimal: k x step */
+	ck_assert(same(bc_decimal_multiple(1.0 / 3, 3), 3 * (1.0 / 3)));
+}
+END_TEST
+
 Suite *units_suite(void);
 Suite *units_suite(void)
 {
@@ -188,6 +256,8 @@ Suite *units_suite(void)
 	tcase_add_test(t, round_trips);
 	tcase_add_test(t, errors);
 	tcase_add_test(t, negative_zero_and_tiny);
+	tcase_add_test(t, decimal_shift);
+	tcase_add_test(t, decimal_multiples);
 	suite_add_tcase(s, t);
 	return s;
 }
