@@ -354,13 +354,6 @@ static double fixed_mean(i128 sum, uint64_t n)
 	return (double)sum / (double)n / FIX_SCALE;
 }
 
-static int cmp_double(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-
-	return (x > y) - (x < y);
-}
-
 /* Pilot over the first samples: each quantity's range (for the fallback's
  * histograms) and a window around each wanted rank. */
 static int pilot_windows(struct shared *sh, struct worker *ws, int nw, size_t hist_len, double t0)
@@ -377,17 +370,21 @@ static int pilot_windows(struct shared *sh, struct worker *ws, int nw, size_t hi
 	for (h = 0; h < sh->nhq; h++) {
 		double *s = sh->pilot + h * PILOT;
 
+		double lo = BC_INF, hi = -BC_INF;
+
 		for (i = 0, m[h] = 0; i < np; i++)
-			if (!isnan(s[i]))
+			if (!isnan(s[i])) {
+				lo = s[i] < lo ? s[i] : lo;
+				hi = s[i] > hi ? s[i] : hi;
 				s[m[h]++] = s[i];
-		qsort(s, m[h], sizeof *s, cmp_double);
+			}
 		if (m[h])
-			bc_hist_range_set(&sh->qr[h], s[0], s[m[h] - 1], BINS);
+			bc_hist_range_set(&sh->qr[h], lo, hi, BINS);
 	}
 	for (j = 0; j < r->ntargets; j++) {
 		struct target *t = &sh->t[j];
 		size_t hq = (size_t)sh->hq[r->target_q[j]], mm = m[hq];
-		const double *s = sh->pilot + hq * PILOT;
+		double *s = sh->pilot + hq * PILOT;
 		double p = r->target_p[j], d;
 
 		t->window = false;
@@ -398,8 +395,12 @@ static int pilot_windows(struct shared *sh, struct worker *ws, int nw, size_t hi
 		if (2 * d * (double)r->n > 0.5 * WCAP * nw)
 			continue; /* the window would hold too much: the exact fallback */
 		t->window = true;
-		t->wlo = p - d <= 0 ? -BC_INF : s[(size_t)floor((p - d) * (double)mm)];
-		t->whi = p + d >= 1 ? BC_INF : s[(size_t)fmin(ceil((p + d) * (double)mm), (double)(mm - 1))];
+		/* the window's ends are two order statistics of the pilot: selected
+		 * (O(n) each), not read off a sorted copy (qsort was most of a
+		 * 100,000-sample run) */
+		t->wlo = p - d <= 0 ? -BC_INF : bc_select_kth(s, mm, (size_t)floor((p - d) * (double)mm));
+		t->whi = p + d >= 1 ? BC_INF
+				    : bc_select_kth(s, mm, (size_t)fmin(ceil((p + d) * (double)mm), (double)(mm - 1)));
 		sh->do_window = true;
 	}
 	free(sh->pilot);
