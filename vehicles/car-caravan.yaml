@@ -77,6 +77,10 @@
 # sets max f_j and never locks: the caravan is carried by the car through H.
 brakecalc: 1
 name: Surrey FWD car towing an unbraked single-axle caravan (Bailey Pursuit 540-5)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "University of Surrey ENG3170 brake-system design report (the car)"
+  - "Out and About Live, \"Bailey Pursuit 540-5 caravan review\" (the caravan's weights)"
 units:
   - name: car
     axles:

@@ -6,6 +6,9 @@
 # light truck) so that the file is complete; the stop examples use --force.
 brakecalc: 1
 name: Gillespie ch.3 light truck (stopping examples)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 3 (stopping examples 1 and 2)"
 wheelbase: 125 in
 tire_radius: 14 in
 loads:

@@ -21,6 +21,9 @@
 # The CG height and the wheelbase are not in the paper: ASSUMED 1.6 m and 4.5 m.
 brakecalc: 1
 name: Mining dump truck (Virtual Prototype and Experiment Study on Mining Truck Air Brake System)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "\"Virtual Prototype and Experiment Study on Mining Truck Air Brake System\" (masses, brakes, air system, field stops of Table 8)"
 wheelbase: 4.5 m
 tire_radius: 808.5 mm
 loads:

@@ -18,6 +18,9 @@
 # b / l = 0.717 / 1.525 written out to 16 digits.
 brakecalc: 1
 name: Squadra Corse PoliTo 2018 FSAE
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "L. D. Medina Querecuto, luisdamed/Braking_systems (Squadra Corse PoliTo 2018 Formula SAE car), 2021"
 wheelbase: 1.525 m
 tire_radius: 0.235 m
 loads:

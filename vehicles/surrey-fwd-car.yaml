@@ -6,6 +6,9 @@
 # vacuum booster at 0.4 bar; fluid compliance 10 cm^3 at 100 bar. No valve.
 brakecalc: 1
 name: Surrey ENG3170 FWD passenger car
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "University of Surrey ENG3170 brake-system design report, FWD passenger car"
 wheelbase: 2.75 m
 tire_radius: 0.3 m
 loads:
@@ -69,4 +72,8 @@ hydraulics:
 wheel_inertia: { front: 1.4 kg*m^2, rear: 1.8 kg*m^2 }
 # Design review: ECE R13-H (an M1 car) and the FMVSS 105 triangles; FMVSS 135
 # needs hydraulics.booster.ratio, which `brakecalc booster` computes (2.96).
-review: { standards: [ece-r13h, fmvss105-gillespie] }
+# The booster the report sizes: 0.8 g at a 290 N pedal force (the Surrey
+# report's Q1: its target deceleration and the driver's pedal-force limit).
+review:
+  standards: [ece-r13h, fmvss105-gillespie]
+  booster: { target_decel: 0.8 g, pedal_force: 290 N }

@@ -173,6 +173,13 @@
 # copies of 49 CFR 571.121; verify against eCFR before coding it).
 brakecalc: 1
 name: 3-S2 tractor-semitrailer (US 80,000 lb, 53 ft dry van)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "23 CFR 658.17 (US federal axle and gross weight limits), FHWA \"Questions and Answers About Vehicle Size and Weight\""
+  - "NCHRP Report 505, Review of Truck Characteristics as Factors in Roadway Design, 2003"
+  - "UMTRI, Factbook of the Mechanical Properties of the Components for Single-Unit and Articulated Heavy Trucks"
+  - "SGI Air Brake Manual; FMCSA CDL Manual (air brakes); Bendix A-18 trailer ABS manual"
+  - "EU tyre label information sheet (EPREL) 409412"
 units:
   - name: tractor
     axles:

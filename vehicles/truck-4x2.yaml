@@ -65,6 +65,12 @@
 # stroke the SGI manual gives for a type 30; pre-fill volume ignored).
 brakecalc: 1
 name: Two-axle rigid truck, 4x2 (US class 7 straight truck, 33,000 lb GVWR)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "23 CFR 658.17 (US federal axle weight limits); 49 CFR 571.105 and 571.121"
+  - "UMTRI, Factbook of the Mechanical Properties of the Components for Single-Unit and Articulated Heavy Trucks"
+  - "SGI Air Brake Manual; FMCSA CDL Manual (air brakes); \"Driving Commercial Vehicles\" manual"
+  - "EU tyre label information sheet (EPREL) 409412"
 wheelbase: 218 in
 tire_radius: 516 mm
 loads:

@@ -64,6 +64,12 @@
 # 45 in empty. Empty axle loads ASSUMED: 11,500 lb steer, 12,500 lb bogie.
 brakecalc: 1
 name: Three-axle rigid truck, 6x4 (US tandem dump truck)
+# The sources of every number below (SPEC 4.18: the report lists them).
+source:
+  - "23 CFR 658.17 and the Federal Bridge Gross Weight Formula (US axle and gross weight limits)"
+  - "UMTRI, Factbook of the Mechanical Properties of the Components for Single-Unit and Articulated Heavy Trucks"
+  - "SGI Air Brake Manual; FMCSA CDL Manual (air brakes); \"Driving Commercial Vehicles\" manual"
+  - "EU tyre label information sheets (EPREL) 409412 and 412934"
 axles:
   - name: steer
     position: 0 in

@@ -758,7 +758,12 @@ bc --version >"$T/out" && grep -q '^brakecalc [0-9]' "$T/out" && grep -q '^libya
 expect_usage completion-shell "brakecalc completion bash" completion fish
 
 # ---- Monte Carlo tolerance analysis (SPEC 4.11) ----
-G=vehicles/gillespie-car.yaml
+# the Monte Carlo tests below were written for Gillespie's car without its
+# in-use tolerances and lockup risk (SPEC 4.18 added them to the shipped file)
+G="$T/gillespie-nt.yaml"
+awk '/^tolerances:/ { skip = 1; next } skip && /^  / { next } { skip = 0 } /^lockup_risk:/ { next } { print }' \
+	vehicles/gillespie-car.yaml >"$G"
+grep -q '^tolerances:\|^lockup_risk:' "$G" && bad "the test copy of Gillespie's car keeps its tolerances" || ok
 # above the pilot's 131,072 samples, except under valgrind (50 times slower)
 case $BC in *valgrind*) MCN=20000 ;; *) MCN=150000 ;; esac
 # zero spreads reproduce the nominal exactly: every mean and percentile is the
@@ -855,7 +860,7 @@ run_json risk-file-opt "$T/rfo.json" efficiency "$T/risk.yaml" --lockup-risk --m
 jstr risk-file-opt-dist "$T/rfo.json" road_mu.distribution fixed
 printf 'lockup_risk: { road_mu: "uniform:0.9,0.2" }\n' >"$T/r2"
 grep -v '^#' $G | grep -v '^review' | cat - "$T/r2" >"$T/risk2.yaml"
-expect_usage risk-file-bad "risk2.yaml:19:25: lockup_risk.road_mu: uniform:LO,HI wants LO < HI" \
+expect_usage risk-file-bad "risk2.yaml:21:25: lockup_risk.road_mu: uniform:LO,HI wants LO < HI" \
 	efficiency "$T/risk2.yaml" --lockup-risk --monte-carlo 10
 # progress lines on a terminal (script gives the run one) for a run over a
 # second, none otherwise (the man page's examples check an empty stderr)
@@ -2343,23 +2348,29 @@ bc diagram vehicles/gillespie-car.yaml --kind adhesion --set category=N1 >"$T/dn
 # ---- SPEC 4.18: lockups a year (Gillespie Fig 3.16) ----
 # the car without tolerances, roads uniform 0.2-0.9, 100,000 samples from the
 # default generator start: p_any_lock 0.01557 x 1.5 x 10,000 = 233.6 a year
-run_json "lockups a year" "$T/ly.json" efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9
+run_json "lockups a year" "$T/ly.json" efficiency $G --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9
 jcheck "p any lock" "$T/ly.json" p_any_lock_per_application 0.01557 1e-12
 jcheck "applications a year" "$T/ly.json" applications_per_year 15000 0
 jcheck "lockups a year" "$T/ly.json" lockups_per_year 233.55 1e-9
 jcheck "rear-first lockups a year" "$T/ly.json" rear_first_lockups_per_year \
 	"$(awk -v p="$($JGET "$T/ly.json" p_rear_first_per_application)" 'BEGIN { printf "%.12g", p * 15000 }')" 1e-9
 # 15 lockups a year (p = 0.001 on Fig 3.16's use) is one in 3.5 weeks
-bc efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
+bc efficiency $G --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
 	--applications-per-mile "$(awk 'BEGIN { printf "%.17g", 15 / (0.01557 * 10000) }')" -f table >"$T/ly.txt" 2>&1
 grep -q 'Lockups a year, any wheel *15.00$' "$T/ly.txt" && grep -q 'one in 3.5 weeks' "$T/ly.txt" && ok ||
 	bad "15 lockups a year: $(grep -i lockups "$T/ly.txt")"
-run_json "miles a year" "$T/ly2.json" efficiency $GC --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
+run_json "miles a year" "$T/ly2.json" efficiency $G --lockup-risk --monte-carlo 100000 --road-mu uniform:0.2,0.9 \
 	--miles-per-year 20000 --applications-per-mile 3
 jcheck "miles a year" "$T/ly2.json" lockups_per_year 934.2 1e-9
-expect_usage "applications per mile 0" "--applications-per-mile" efficiency $GC --lockup-risk --monte-carlo 100 \
+expect_usage "applications per mile 0" "--applications-per-mile" efficiency $G --lockup-risk --monte-carlo 100 \
 	--road-mu 0.5 --applications-per-mile 0
 expect_usage "miles a year without risk" "go with --lockup-risk" efficiency $GC --miles-per-year 5000
+# the shipped car's tolerances are the README's in-use ones; its lockup_risk the roads above
+bc efficiency $GC --vs-mu --monte-carlo 20000 -f json | grep -v '"seconds"\|"threads"' >"$T/tolf.json"
+bc efficiency $G --vs-mu --monte-carlo 20000 --tolerance brakes.rear.gain=sigma:10% --tolerance loads.gvwr.cg_height=sigma:1in -f json |
+	grep -v '"seconds"\|"threads"' | cmp -s - "$T/tolf.json" && ok || bad "the car's tolerances are not the README's"
+run_json "the car's lockup risk" "$T/lyf.json" efficiency $GC --lockup-risk --monte-carlo 100000
+jstr "the car's road mu" "$T/lyf.json" road_mu.distribution uniform
 # ---- SPEC 4.18: -o FILE, atomic, by extension ----
 mkdir -p "$T/od"
 for ext in csv json txt table CSV; do
