@@ -70,19 +70,22 @@ check: lint-core lint-man check-repo check-unit check-fuzz-replay check-cli chec
 
 # README's pictures: committed SVG under man/figures/, made by the binary.
 FIGURES := gillespie-car:force gillespie-car:adhesion surrey-fwd-car:force surrey-fwd-car:adhesion
+REPORTS := gillespie-car surrey-fwd-car
 FIG_DIR ?= man/figures
 figures: $(BIN)
 	@mkdir -p $(FIG_DIR)
 	@for f in $(FIGURES); do v=$${f%%:*}; k=$${f##*:}; \
 	  ./$(BIN) diagram vehicles/$$v.yaml --kind $$k -o $(FIG_DIR)/$$v-$$k.svg || exit 1; done
-	@echo "figures: $(words $(FIGURES)) written to $(FIG_DIR)"
+	@for v in $(REPORTS); do ./$(BIN) report vehicles/$$v.yaml -o $(FIG_DIR)/$$v-report.html; \
+	  [ $$? -le 1 ] || exit 1; done
+	@echo "figures: $(words $(FIGURES)) diagrams and $(words $(REPORTS)) reports written to $(FIG_DIR)"
 
 # The committed figures are what the binary draws now (else: make figures).
 check-figures: $(BIN)
 	@d=$$(mktemp -d) && trap 'rm -rf "$$d"' EXIT && \
 	$(MAKE) -s figures FIG_DIR=$$d >/dev/null && n=0 && \
-	for f in $$d/*.svg; do cmp -s $$f man/figures/$$(basename $$f) || { echo "check-figures: man/figures/$$(basename $$f) is stale: run make figures"; n=$$((n + 1)); }; done; \
-	echo "check-figures: $$(( $(words $(FIGURES)) - n )) passed, $$n failed"; [ $$n -eq 0 ]
+	for f in $$d/*.svg $$d/*.html; do cmp -s $$f man/figures/$$(basename $$f) || { echo "check-figures: man/figures/$$(basename $$f) is stale: run make figures"; n=$$((n + 1)); }; done; \
+	echo "check-figures: $$(( $(words $(FIGURES)) + $(words $(REPORTS)) - n )) passed, $$n failed"; [ $$n -eq 0 ]
 
 # Every diagram kind of every shipped vehicle in a real renderer (a
 # combination's two: the two-support kinds refuse it, SPEC 4.15).
@@ -92,7 +95,8 @@ check-render: $(BIN)
 	  grep -q '^units:' $$v && kinds="efficiency coefficient"; \
 	  for k in $$kinds; do \
 	  ./$(BIN) diagram $$v --kind $$k -o $$d/$$(basename $$v .yaml)-$$k.svg || exit 1; done; done && \
-	sh scripts/render-diagram.sh $$d/*.svg
+	sh scripts/render-diagram.sh $$d/*.svg && \
+	sh scripts/render-report.sh $(foreach v,$(REPORTS),man/figures/$(v)-report.html)
 
 check-repo:
 	@sh scripts/check-repo.sh

@@ -56,6 +56,10 @@ bench "thermal --preset ece-r13-type1 M2 (15 stops, cold twins)" thermal vehicle
 bench "thermal --preset ece-r13-type2, mining truck (720 s)" thermal vehicles/mining-truck.yaml --preset ece-r13-type2
 bench "check ece-r13-type1 N3, mining truck" check vehicles/mining-truck.yaml --standard ece-r13-type1 --category N3 --max-speed 50km/h --hot-stop 40km/h
 bench "stop --mu at 110 km/h with downforce, PoliTo (quadrature)" stop vehicles/polito-fsae.yaml --speed 110km/h --mu 1.4
+bench "efficiency vs pressure, 100000 rows, JSON" efficiency vehicles/gillespie-car.yaml --pressure-step 0.07kPa --pressure-max 7MPa -f json
+bench "report gillespie-car --no-monte-carlo (34 parts, HTML)" report vehicles/gillespie-car.yaml --no-monte-carlo
+bench "report gillespie-car (37 parts, 3 x 100000 samples, HTML)" report vehicles/gillespie-car.yaml
+bench "report gillespie-car -f json" report vehicles/gillespie-car.yaml -f json
 bench "size --balance-bar, MIT" size tests/cli/data/mit-fsae.yaml --balance-bar --front-share 0.708146 --target-decel 14.819m/s^2 --pedal-force 1000N
 echo
 echo "optimizer wall time and objective evaluations as reported (median of $N):"

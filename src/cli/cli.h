@@ -40,6 +40,7 @@ struct bc_cli {
 	bool output_ext_fmt;   /* the format came from -o FILE's extension */
 	const char *table;     /* --table NAME (SPEC 4.18) */
 	bool capture;          /* a report's part: its document is kept, not written */
+	void *keep;            /* the report's parts: they back c->doc until it is written */
 };
 
 /* A subcommand option: long name, whether it takes a value, and an id. */
@@ -59,7 +60,7 @@ struct bc_optset {
 extern const struct bc_optset bc_global_optset;
 extern const struct bc_optset bc_show_optset, bc_stop_optset, bc_ideal_optset, bc_efficiency_optset,
 	bc_proportion_optset, bc_booster_optset, bc_size_optset, bc_retarder_optset, bc_check_optset, bc_diagram_optset,
-	bc_simulate_optset, bc_air_optset, bc_bias_optset, bc_thermal_optset;
+	bc_simulate_optset, bc_air_optset, bc_bias_optset, bc_thermal_optset, bc_report_optset;
 
 /* An option that may be given more than once (its id carries this bit). */
 #define BC_OPT_MULTI 0x100
@@ -233,5 +234,8 @@ int cmd_simulate(struct bc_cli *c, int argc, char **argv);
 int cmd_air(struct bc_cli *c, int argc, char **argv);
 int cmd_bias(struct bc_cli *c, int argc, char **argv);
 int cmd_thermal(struct bc_cli *c, int argc, char **argv);
+int cmd_report(struct bc_cli *c, int argc, char **argv);
+/* The report's parts, after its document is written (c->keep). */
+void bc_report_free(void *state);
 
 #endif

@@ -339,6 +339,10 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 	}
 	if (output_format(c))
 		return -1;
+	if (c->table && c->cmd_name && (strcmp(c->cmd_name, "report") == 0 || strcmp(c->cmd_name, "diagram") == 0)) {
+		bc_err_set(&c->e, "--table: %s writes no table (it picks a table of CSV or -f table)", c->cmd_name);
+		return -1;
+	}
 	if (c->cmd_name && strcmp(c->cmd_name, "report") == 0) {
 		/* the report writes HTML wherever stdout goes, or its JSON tree */
 		if (!c->fmt_given && !c->output_ext_fmt)
@@ -348,8 +352,8 @@ int bc_cli_parse(struct bc_cli *c, int argc, char **argv, const struct bc_optdef
 			return -1;
 		}
 	} else if (c->fmt == BC_FMT_HTML) {
-		bc_err_set(&c->e, "--format html: only report writes HTML (%s writes table, csv or json)",
-			   c->cmd_name ? c->cmd_name : "this subcommand");
+		bc_err_set(&c->e, "--format html: only report writes HTML (%s writes %s)", c->cmd_name ? c->cmd_name : "this subcommand",
+			   c->cmd_name && strcmp(c->cmd_name, "diagram") == 0 ? "SVG" : "table, csv or json");
 		return -1;
 	} else if (!c->fmt_given && !c->output_ext_fmt) {
 		c->fmt = isatty(fileno(c->out)) ? BC_FMT_TABLE : BC_FMT_CSV; /* -f auto (SPEC 4.18) */
@@ -498,6 +502,10 @@ long bc_cli_grid(struct bc_cli *c, enum bc_qty q, double r_si, double cap_si, bo
 	}
 	c->doc.grid_unit_si = step->factor;
 	sv = bc_qdec_value(step, 1, true);
+	if (!(sv > 0) || !isfinite(sv)) {
+		bc_err_set(&c->e, "%s: the step must be > 0", what);
+		return -1;
+	}
 	if (end_given)
 		return bc_cli_steps(c, sv, end_si, what);
 	/* the smallest whole number of steps at or beyond R, none beyond a cap */

@@ -25,8 +25,9 @@ void bc_cli_couplings_of(struct bc_cli *c, struct bc_onode *row, const double *h
 
 	if (!bc_is_combination(v))
 		return;
-	if (columns && c->fmt != BC_FMT_JSON) {
-		/* one H and V column per coupling, named by the towing unit */
+	if (columns && !bc_cli_axle_groups(c)) {
+		/* tables: one H and V column per coupling, named by the towing
+		 * unit (CSV: the couplings' column groups, SPEC 4.18) */
 		for (i = 0; i + 1 < v->nunits; i++) {
 			const char *k = kept(d, "H_", v->unit[i].name);
 
@@ -60,7 +61,7 @@ void bc_cli_couplings(struct bc_cli *c, struct bc_onode *row, const double *forc
 		return;
 	bc_combination_loads(v, c->load, force_n, z, axle_n, us, &cpl);
 	bc_cli_couplings_of(c, row, cpl.h_n, cpl.v_n, columns);
-	if (c->fmt != BC_FMT_JSON)
+	if (!bc_cli_axle_groups(c))
 		return;
 	/* each unit's brake force, ground load and braking coefficient */
 	arr = bc_out_arr(d, row, "units", "Units");
@@ -97,7 +98,8 @@ void bc_cli_lock_order(struct bc_cli *c, struct bc_onode *row, const double *loc
 		order[j] = i;
 		n++;
 	}
-	if (c->fmt == BC_FMT_JSON) {
+	if (bc_cli_axle_groups(c)) {
+		/* JSON, and CSV's one field of names joined by ';' (SPEC 4.18) */
 		struct bc_onode *arr = bc_out_arr(d, row, "lock_order", "Lock order");
 
 		for (i = 0; i < n; i++) {

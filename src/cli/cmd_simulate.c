@@ -472,7 +472,7 @@ int cmd_simulate(struct bc_cli *c, int argc, char **argv)
 
 		bc_cli_axle_table(c, s, keys, q, 2, vals);
 		i = 0;
-		for (ax = c->fmt == BC_FMT_JSON ? s->last->child : NULL; ax; ax = ax->next, i++) {
+		for (ax = bc_cli_axle_groups(c) && s->last && s->last->t == BC_O_ARR ? s->last->child : NULL; ax; ax = ax->next, i++) {
 			bc_out_bool(d, ax, "locked", "locked", o.locked[i]);
 			if (o.thermal && c->vdoc.v.thermal[i].present) /* SPEC 4.16 */
 				bc_out_num(d, ax, "temperature_end", "T end", BC_Q_TEMP, 1, o.temperature_end[i]);

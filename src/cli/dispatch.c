@@ -85,6 +85,10 @@ static const struct bc_cmd commands[] = {
 	  "       [--hot-stop V [--hot-pressure P | --hot-pedal-force F]] [--ambient T] [--initial-temperature T]\n"
 	  "       [--slip S] [--no-fade] [--no-aero] [--no-rolling] [--gear N] [--clearance-time T]\n"
 	  "       [--rise-time T] [--every T] [--allow-over-limit]\n", &bc_thermal_optset },
+	{ "report", cmd_report, "the design-review document: every part in one self-contained HTML file",
+	  "brakecalc report VEHICLE.yaml [-o FILE.html|FILE.json] [-f html|json] [--standard LIST]\n"
+	  "       [--speeds LIST] [--mu LIST] [--monte-carlo N [--seed S] [-j|--jobs N] | --no-monte-carlo]\n",
+	  &bc_report_optset },
 };
 
 #define NCOMMANDS (sizeof commands / sizeof commands[0])
@@ -396,6 +400,8 @@ int bc_run(int argc, char **argv, FILE *out, FILE *err, struct bc_capture *cap)
 	}
 	rc = finish_output(&c, rc);
 	bc_doc_free(&c.doc);
+	if (c.keep)
+		bc_report_free(c.keep);
 	if (c.have_vehicle)
 		bc_vehicle_doc_release(&c.vdoc);
 	return rc;

@@ -94,6 +94,7 @@ int bc_ld_load_review(const struct bc_ynode *root, struct bc_vehicle_doc *d, str
 
 			if (bc_ld_item_qty(c, "review.stop_speeds", BC_DIM_SPEED, 0, x, e))
 				return -1;
+			d->review_stop_speed_text[d->nstop_speeds - 1] = c->value;
 			if (!(*x > 0)) {
 				bc_err_at(e, &c->pos, "review.stop_speeds: a speed must be > 0 (got '%s')", c->value);
 				return -1;
@@ -110,6 +111,8 @@ int bc_ld_load_review(const struct bc_ynode *root, struct bc_vehicle_doc *d, str
 		    bc_ld_get_qty(b, "review.booster", "pedal_force", BC_DIM_FORCE, 0, R_POS, true, 0,
 				  &d->review_booster_pedal_n, e))
 			return -1;
+		d->review_booster_decel_text = bc_ytree_get(b, "target_decel")->value;
+		d->review_booster_pedal_text = bc_ytree_get(b, "pedal_force")->value;
 	}
 	l = bc_ytree_get(n, "standards");
 	if (!l)

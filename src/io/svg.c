@@ -47,6 +47,11 @@ void bc_svg_escape(FILE *f, const char *s)
 	}
 }
 
+const char *bc_svg_style(void)
+{
+	return style;
+}
+
 void bc_svg_begin(FILE *f, double width, double height)
 {
 	fprintf(f, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

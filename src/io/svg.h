@@ -10,6 +10,8 @@
 /* Root element with the namespace, viewBox and the style sheet. */
 void bc_svg_begin(FILE *f, double width, double height);
 void bc_svg_end(FILE *f);
+/* The diagrams' style sheet (one rule a line), for a document that inlines them. */
+const char *bc_svg_style(void);
 /* Text with XML escaping; anchor start|middle|end; rotate in degrees about (x, y). */
 void bc_svg_text(FILE *f, double x, double y, const char *cls, const char *anchor, double rotate, const char *text);
 void bc_svg_line(FILE *f, double x1, double y1, double x2, double y2, const char *cls);

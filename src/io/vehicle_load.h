@@ -68,9 +68,11 @@ struct bc_vehicle_doc {
 	size_t nsource;
 	char *header_comment;
 	double review_stop_speeds_mps[BC_MAX_REVIEW];
+	const char *review_stop_speed_text[BC_MAX_REVIEW]; /* as written (the tree's text) */
 	size_t nstop_speeds;
 	bool review_has_booster;
 	double review_booster_decel_mps2, review_booster_pedal_n;
+	const char *review_booster_decel_text, *review_booster_pedal_text;
 };
 
 /* Load a file (or buffer) and apply `--set KEY=VALUE` overrides before

@@ -1573,7 +1573,9 @@ jstr "3-S2 coupling unit" "$T/s2-eff.json" rows.0.couplings.0.unit tractor
 jstr "3-S2 unit rows" "$T/s2-eff.json" rows.0.units.1.name semitrailer
 jcheck "3-S2 trailer coefficient" "$T/s2-eff.json" rows.2.units.1.braking_coefficient 0.66266 2e-5
 bc efficiency $S2 --pressure-step 20psi --pressure-max 60psi -f csv >"$T/s2.csv"
-head -1 "$T/s2.csv" | grep -q 'H_tractor \[N\],V_tractor \[N\]' && ok || bad "3-S2 CSV coupling columns: $(head -1 "$T/s2.csv")"
+head -1 "$T/s2.csv" | grep -q 'couplings.tractor.type,couplings.tractor.horizontal_force \[N\],couplings.tractor.vertical_load \[N\]' &&
+	head -1 "$T/s2.csv" | grep -q 'units.semitrailer.braking_coefficient' && ok || bad "3-S2 CSV coupling columns: $(head -1 "$T/s2.csv")"
+bc efficiency $S2 --pressure-step 20psi --pressure-max 60psi -f table | grep -q 'H_tractor' && ok || bad "3-S2 table coupling columns"
 # the lock order and its consequences (SPEC 4.15)
 run_json "3-S2 vs mu" "$T/s2-mu.json" efficiency $S2 --vs-mu --mu-step 0.3 --mu-max 0.9
 jstr "3-S2 mu 0.3 drive first" "$T/s2-mu.json" rows.0.limiting_axle drive1
@@ -2553,5 +2555,149 @@ EOF
 	done
 	[ $okp = 1 ] && ok || bad "grid $spec prints its decimals"
 done
+# ---- SPEC 4.18: report ----
+# under valgrind the Monte Carlo parts take 2000 samples, not 100,000
+case $BC in *valgrind*) RPMC="--monte-carlo 2000" ;; *) RPMC= ;; esac
+bc report $GC $RPMC -f json >"$T/rp.json"; rc=$?
+[ $rc -eq 1 ] && $JGET "$T/rp.json" && ok || bad "report -f json: exit $rc (Gillespie's car fails ece-r13h: 1)"
+jstr "report sha256" "$T/rp.json" report.vehicle_sha256 "$(sha256sum $GC | cut -d' ' -f1)"
+jstr "report generator" "$T/rp.json" report.generator "brakecalc $(bc --version | head -1 | cut -d' ' -f2)"
+jstr "report pass" "$T/rp.json" report.pass false
+jstr "report units" "$T/rp.json" report.units si
+jstr "report standards" "$T/rp.json" report.standards.1 ece-r13h
+jstr "report mc applies" "$T/rp.json" sections.monte-carlo.applicable true
+jstr "report booster n/a" "$T/rp.json" sections.booster.applicable false
+$JGET "$T/rp.json" sections.booster.reason | grep -q "needs 'hydraulics'" && ok || bad "report booster reason"
+jstr "report source-list command" "$T/rp.json" sections.sources.parts.0.command null
+jstr "report source-list source" "$T/rp.json" sections.sources.parts.0.result.source.0 \
+	"Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 3 (the braking-efficiency example and its table)"
+jstr "report source-list command 0" "$T/rp.json" sections.sources.parts.0.result.command.0 report
+# every part re-run gives its JSON exactly (timings aside)
+jnorm() { tr -d ' \n' | sed 's/"seconds":[^,}]*,\{0,1\}//g; s/"threads":[^,}]*,\{0,1\}//g; s/"wall_time":[^,}]*,\{0,1\}//g'; }
+nparts=0
+for sec in summary distribution efficiency valve booster stopping compliance monte-carlo; do
+	i=0
+	while cmd=$($JGET "$T/rp.json" sections.$sec.parts.$i.command 2>/dev/null); do
+		nparts=$((nparts + 1))
+		args=$(printf '%s' "$cmd" | tr -d '\n' | sed 's/^ *\[ *"//; s/" *\] *$//; s/", *"/ /g')
+		if [ "$($JGET "$T/rp.json" sections.$sec.parts.$i.svg 2>/dev/null)" = true ]; then
+			# shellcheck disable=SC2086
+			bc $args >"$T/part.svg" 2>/dev/null && grep -q '<svg' "$T/part.svg" && ok || bad "report part $sec.$i: $args"
+		elif [ "$($JGET "$T/rp.json" sections.$sec.parts.$i.applicable)" = true ]; then
+			# shellcheck disable=SC2086
+			bc $args -f json 2>/dev/null | jnorm >"$T/part.a"
+			$JGET "$T/rp.json" sections.$sec.parts.$i.result | jnorm >"$T/part.b"
+			cmp -s "$T/part.a" "$T/part.b" && ok || bad "report part $sec.$i is not its command's JSON: $args"
+		else
+			# shellcheck disable=SC2086
+			bc $args -f json >/dev/null 2>&1; prc=$?
+			[ $prc -eq 2 ] && [ "$($JGET "$T/rp.json" sections.$sec.parts.$i.exit_status)" = 2 ] && ok || bad "report n/a part $sec.$i: $args exit $prc"
+		fi
+		i=$((i + 1))
+	done
+done
+# Gillespie's car: 1 show, 3 distribution, 5 efficiency, 2 valve, 1 booster, 20 stops, 2 standards, 3 Monte Carlo
+[ $nparts -eq 37 ] && ok || bad "report parts: $nparts, expected 37"
+# the HTML: every data-value equals the JSON at its table's pointer
+bc report $GC $RPMC -o "$T/rp.html"; rc=$?
+[ $rc -eq 1 ] && [ -s "$T/rp.html" ] && ok || bad "report -o rp.html: exit $rc"
+bc report $GC $RPMC >"$T/rp2.html"
+cmp -s "$T/rp.html" "$T/rp2.html" && ok || bad "report -o differs from stdout"
+awk -f tests/cli/htmlvals.awk "$T/rp.html" >"$T/rpvals"
+[ "$(wc -l <"$T/rpvals")" -gt 1000 ] && ok || bad "report: only $(wc -l <"$T/rpvals") data values"
+nbad=0
+awk 'NR % 7 == 1' "$T/rpvals" | while read -r jp v; do
+	got=$($JGET "$T/rp.json" "$jp" 2>&1) || got=null # a key the row lacks is null
+	[ "$got" = "$v" ] || echo "$jp: html $v, json $got"
+done >"$T/rpvals.bad"
+[ ! -s "$T/rpvals.bad" ] && ok || bad "report data-value vs JSON: $(head -3 "$T/rpvals.bad")"
+# the stopping table shows each stop's distance; the requirements' margins and passes; lockups a year
+grep -q 'data-key="result.distance" data-value="' "$T/rp.html" && grep -q 'data-key="margin" data-value=' "$T/rp.html" &&
+	grep -q 'data-key="pass" data-value="true"' "$T/rp.html" && grep -q 'data-key="lockups_per_year" data-value=' "$T/rp.html" &&
+	ok || bad "report tables lack a required column"
+# structure the tests read
+for pat in '^<!DOCTYPE html>$' '<html lang="en"' '<meta charset="utf-8"/>' "<meta name=\"generator\" content=\"brakecalc " \
+	"<title>Design review: Gillespie ch.3 passenger car</title>" '<p id="verdict" data-pass="false">' '<nav aria-label="Contents">' \
+	'@page { size: A4' '@media print' '<section id="compliance" data-status="ok">' '<section id="booster" data-status="n/a">' \
+	'<svg xmlns="http://www.w3.org/2000/svg" version="1.1" class="diagram" data-kind="force" role="img"' \
+	'<div class="part" id="compliance-2" data-json="/sections/compliance/parts/1" data-pass="false">' \
+	'<tr class="part" id="stopping-1" data-json="/sections/stopping/parts/0">'; do
+	grep -q -- "$pat" "$T/rp.html" && ok || bad "report HTML lacks $pat"
+done
+[ "$(grep -c '<style' "$T/rp.html")" = 1 ] && ok || bad "report: not one <style>"
+# self-contained: no script, link, img, iframe, object, embed, src, url() but url(#id), @import; every href an id
+grep -qi '<script\|<link\|<img\|<iframe\|<object\|<embed\| src=\|@import' "$T/rp.html" && bad "report is not self-contained" || ok
+grep -o 'url([^)]*)' "$T/rp.html" | grep -qv '^url(#' && bad "report has a url() that is not #id" || ok
+grep -o 'href="[^"]*"' "$T/rp.html" | sed 's/href="#\(.*\)"/\1/' | sort -u >"$T/hrefs"
+grep -o ' id="[^"]*"' "$T/rp.html" | sed 's/ id="\(.*\)"/\1/' | sort >"$T/ids"
+[ -s "$T/hrefs" ] && [ -z "$(comm -23 "$T/hrefs" "$T/ids")" ] && ok || bad "report hrefs without an id: $(comm -23 "$T/hrefs" "$T/ids" | head -3)"
+[ -z "$(uniq -d "$T/ids")" ] && ok || bad "report ids not unique: $(uniq -d "$T/ids" | head -3)"
+# the inline SVG's series are diagram's
+bc diagram $GC --kind force --mu 0.3,0.81 | grep 'data-points=' >"$T/df.series"
+awk '/id="distribution-2"/,/<\/figure>/' "$T/rp.html" | grep 'data-points=' | sed 's/url(#distribution-2-/url(#/' >"$T/rf.series"
+[ -s "$T/df.series" ] && cmp -s "$T/df.series" "$T/rf.series" && ok || bad "report's force diagram series differ from diagram's"
+# the same bytes for any -j, and run to run
+bc report $GC $RPMC -j 1 >"$T/rpj1.html"; bc report $GC $RPMC -j 2 >"$T/rpj2.html"
+cmp -s "$T/rpj1.html" "$T/rpj2.html" && cmp -s "$T/rpj1.html" "$T/rp.html" && ok || bad "report bytes depend on -j"
+if command -v xmllint >/dev/null 2>&1; then
+	xmllint --noout "$T/rp.html" && ok || bad "report: xmllint"
+else
+	bad "xmllint is not installed (make deps)"
+fi
+if command -v tidy >/dev/null 2>&1; then
+	tidy -q -e "$T/rp.html" >"$T/tidy" 2>&1 && ok || bad "report: tidy -q -e: $(head -3 "$T/tidy")"
+else
+	bad "tidy is not installed (make deps)"
+fi
+# a vehicle whose parts all pass, -u us, --no-monte-carlo, given lists
+bc report vehicles/polito-fsae.yaml -u us --speeds 60mph --mu 0.5 --no-monte-carlo --standard ece-r13h -f json >"$T/rpp.json"; rc=$?
+jstr "report us units" "$T/rpp.json" report.units us
+jstr "report one stop" "$T/rpp.json" sections.stopping.parts.0.command.7 60mph
+jstr "report mc n/a" "$T/rpp.json" sections.monte-carlo.applicable false
+$JGET "$T/rpp.json" sections.stopping.parts.1.id >/dev/null 2>&1 && bad "report: --speeds 60mph --mu 0.5 gave more than one stop a load" || ok
+# the Surrey car's booster from review.booster; its stop speeds
+bc report $SU -f json --no-monte-carlo >"$T/rps.json"
+jstr "report booster target" "$T/rps.json" sections.booster.parts.0.command.3 0.8g
+jstr "report booster ok" "$T/rps.json" sections.booster.applicable true
+bc report $SU --no-monte-carlo --set 'review.stop_speeds=[30 km/h, 60 mph]' -f json >"$T/rpv.json" 2>/dev/null
+jstr "report stop speed as written" "$T/rpv.json" sections.stopping.parts.1.command.7 60mph
+# bad input: exit 2, no file
+expect_usage "report --speeds fast" "--speeds" report $GC --speeds fast -o "$T/bad.html"
+expect_usage "report --standard nosuch" "unknown standard 'nosuch'" report $GC --standard nosuch -o "$T/bad.html"
+expect_usage "report --monte-carlo 0" "--monte-carlo" report $GC --monte-carlo 0 -o "$T/bad.html"
+expect_usage "report -o x.csv" "report writes HTML or JSON" report $GC -o "$T/bad.csv"
+expect_usage "report -f csv" "report writes html or json" report $GC -f csv
+expect_usage "ideal -o x.html" "only report writes HTML" ideal $GC -o "$T/bad.html"
+expect_usage "ideal -f html" "only report writes HTML" ideal $GC -f html
+expect_usage "report --no-monte-carlo --seed" "--no-monte-carlo" report $GC --no-monte-carlo --seed 3
+expect_usage "report --table" "report writes no table" report $GC --table rows
+expect_usage "diagram --table" "diagram writes no table" diagram $GC --table rows
+expect_usage "diagram -f html" "diagram writes SVG" diagram $GC -f html
+echo old >"$T/keep.csv"
+expect_usage "a negative step" "the step must be > 0" efficiency $GC --pressure-step -1kPa -o "$T/keep.csv"
+expect_usage "a zero step" "the step must be > 0" efficiency $GC --pressure-step 0
+[ "$(cat "$T/keep.csv")" = old ] && ok || bad "a refused step replaced -o's file"
+bc report $GC --no-monte-carlo --speeds '20 mph' --mu 0.5 -f json >"$T/rpsp.json" 2>/dev/null
+jstr "report --speeds without spaces" "$T/rpsp.json" sections.stopping.parts.0.command.7 20mph
+jstr "report --no-monte-carlo reason" "$T/rpsp.json" sections.monte-carlo.reason "--no-monte-carlo was given"
+[ ! -e "$T/bad.html" ] && [ ! -e "$T/bad.csv" ] && ok || bad "a refused report made a file"
+# sections of other features when the file has their keys: air and thermal
+# (the mining truck), bias (PoliTo's downforce); none on Gillespie's car
+bc report $MT --no-monte-carlo -f json >"$T/rpm.json"
+jstr "report air section" "$T/rpm.json" sections.air.parts.0.command.0 air
+jstr "report thermal section" "$T/rpm.json" sections.thermal.parts.1.command.3 ece-r13-type2
+jstr "report thermal type-I n/a" "$T/rpm.json" sections.thermal.parts.0.applicable false
+jstr "report bias section" "$T/rpp.json" sections.bias.parts.0.command.0 bias
+$JGET "$T/rp.json" sections.air >/dev/null 2>&1 && bad "Gillespie's report has an air section" || ok
+# design-review.sh -r DIR: a report per vehicle and an index
+mkdir -p "$T/rv" "$T/rvin"
+cp $GC vehicles/polito-fsae.yaml "$T/rvin/"
+sh scripts/design-review.sh -b "$T/bcwrap" -r "$T/rv" -o "$T/rv.csv" "$T/rvin"; rc=$?
+[ $rc -eq 1 ] && [ -s "$T/rv/gillespie-car.html" ] && [ -s "$T/rv/polito-fsae.html" ] && [ -s "$T/rv/index.html" ] && ok ||
+	bad "design-review -r: exit $rc, $(ls "$T/rv")"
+grep -q '<table id="vehicles">' "$T/rv/index.html" && grep -q "<tr data-file=\"$T/rvin/gillespie-car.yaml\" data-pass=\"false\">" "$T/rv/index.html" &&
+	grep -q '<a href="polito-fsae.html">' "$T/rv/index.html" && ok || bad "design-review index: $(grep '<tr' "$T/rv/index.html" | head -3)"
+[ "$(grep -o 'href="[^#][^"]*"' "$T/rv/index.html" | wc -l)" = 2 ] && ok || bad "design-review index links"
+command -v xmllint >/dev/null 2>&1 && { xmllint --noout "$T/rv/index.html" && ok || bad "design-review index: xmllint"; }
 echo "cli: $pass passed, $fail failed"
 [ $fail -eq 0 ]
