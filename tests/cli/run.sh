@@ -2606,10 +2606,10 @@ cmp -s "$T/rp.html" "$T/rp2.html" && ok || bad "report -o differs from stdout"
 awk -f tests/cli/htmlvals.awk "$T/rp.html" >"$T/rpvals"
 [ "$(wc -l <"$T/rpvals")" -gt 1000 ] && ok || bad "report: only $(wc -l <"$T/rpvals") data values"
 nbad=0
-awk 'NR % 7 == 1' "$T/rpvals" | while read -r jp v; do
+while read -r jp v; do
 	got=$($JGET "$T/rp.json" "$jp" 2>&1) || got=null # a key the row lacks is null
 	[ "$got" = "$v" ] || echo "$jp: html $v, json $got"
-done >"$T/rpvals.bad"
+done <"$T/rpvals" >"$T/rpvals.bad"
 [ ! -s "$T/rpvals.bad" ] && ok || bad "report data-value vs JSON: $(head -3 "$T/rpvals.bad")"
 # the stopping table shows each stop's distance; the requirements' margins and passes; lockups a year
 grep -q 'data-key="result.distance" data-value="' "$T/rp.html" && grep -q 'data-key="margin" data-value=' "$T/rp.html" &&
