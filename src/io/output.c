@@ -713,12 +713,14 @@ static void flat_obj(struct flat *F, const struct bc_onode *obj, const char *pre
 		     const struct bc_onode *skip)
 {
 	const struct bc_onode *c;
-	char key[BC_TABLE_NAME_MAX];
+	char kbuf[BC_TABLE_NAME_MAX];
+	const char *key;
 
 	for (c = obj->child; c; c = c->next) {
 		if (c == skip || !flat_member(F, c) || !c->key)
 			continue;
-		keycat(key, prefix, c->key, NULL);
+		/* a row's own members (no prefix) are their keys: no copy per cell */
+		key = prefix[0] ? (keycat(kbuf, prefix, c->key, NULL), kbuf) : c->key;
 		if (c->t == BC_O_OBJ) {
 			char pre[BC_TABLE_NAME_MAX];
 
@@ -889,7 +891,14 @@ static void grid_text(char *buf, size_t len, double grid_unit_si, const struct b
 	double per, r, x, y;
 	char b15[40];
 	int k;
+	const char *c;
+	int digits = 0;
 
+	/* a short decimal is already the grid's (the noise has 16-17 digits) */
+	for (c = buf; *c && *c != 'e'; c++)
+		digits += *c >= '0' && *c <= '9';
+	if (digits <= 15)
+		return;
 	bc_qty_unit((enum bc_qty)n->q, u, &per);
 	if (n->q == BC_Q_TEMP)
 		return;

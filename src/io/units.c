@@ -398,17 +398,27 @@ static void scan_decimal(const char *s, size_t n, struct bc_qdec *d)
 	d->e = e;
 }
 
+/* m 10^k correctly rounded: one exact operation when m and 10^|k| are exact
+ * doubles, else strtod of the decimal. */
+static double dec_round(int64_t m, int k)
+{
+	static const double p10[] = { 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+				      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22 };
+	char buf[64];
+
+	if (m > -9007199254740992LL && m < 9007199254740992LL && k >= -22 && k <= 22)
+		return k >= 0 ? (double)m * p10[k] : (double)m / p10[-k];
+	snprintf(buf, sizeof buf, "%" PRId64 "e%d", m, k);
+	return strtod(buf, NULL);
+}
+
 double bc_qdec_value(const struct bc_qdec *d, int64_t i, bool si)
 {
-	char buf[64];
 	int64_t mi = d->m * i;
 
-	if (si && d->p10 != BC_QDEC_NOT_P10) {
-		snprintf(buf, sizeof buf, "%" PRId64 "e%d", mi, d->e + d->p10);
-		return strtod(buf, NULL);
-	}
-	snprintf(buf, sizeof buf, "%" PRId64 "e%d", mi, d->e);
-	return si ? strtod(buf, NULL) * d->factor : strtod(buf, NULL);
+	if (si && d->p10 != BC_QDEC_NOT_P10)
+		return dec_round(mi, d->e + d->p10);
+	return si ? dec_round(mi, d->e) * d->factor : dec_round(mi, d->e);
 }
 
 int bc_quantity_parse(const char *s, struct bc_dim want, unsigned flags, double *out, char *why,
