@@ -144,16 +144,17 @@ static void frame(struct plot *p, const char *title, const char *xlabel, const c
 	int n, i;
 
 	bc_svg_text(p->f, W_PX / 2, 30, "title", "middle", 0, title);
+	/* ticks k step as decimals (0.3, not 0.30000000000000004; SPEC 4.18) */
 	n = bc_ticks(p->ax.d0 / p->xs, p->ax.d1 / p->xs, xstep, &first);
 	for (i = 0; i < n; i++) {
-		t = first + i * xstep;
+		t = bc_decimal_multiple(xstep, lround(first / xstep) + i);
 		bc_svg_line(p->f, bc_axis_px(&p->ax, t * p->xs), PY0, bc_axis_px(&p->ax, t * p->xs), PY1, "grid");
 		snprintf(buf, sizeof buf, "%g", t);
 		bc_svg_text(p->f, bc_axis_px(&p->ax, t * p->xs), PY0 + 18, NULL, "middle", 0, buf);
 	}
 	n = bc_ticks(p->ay.d0 / p->ys, p->ay.d1 / p->ys, ystep, &first);
 	for (i = 0; i < n; i++) {
-		t = first + i * ystep;
+		t = bc_decimal_multiple(ystep, lround(first / ystep) + i);
 		bc_svg_line(p->f, PX0, bc_axis_px(&p->ay, t * p->ys), PX1, bc_axis_px(&p->ay, t * p->ys), "grid");
 		snprintf(buf, sizeof buf, "%g", t);
 		bc_svg_text(p->f, PX0 - 6, bc_axis_px(&p->ay, t * p->ys) + 4, NULL, "end", 0, buf);
@@ -306,7 +307,7 @@ static int force_diagram(struct bc_cli *c, const struct diagram_args *a, struct 
 	}
 	/* lines of constant deceleration, labelled in g (the selected load) */
 	for (i = 1; i <= 20; i++) {
-		double z = 0.1 * (double)i, zw = z * bc_load_weight(sel), zx[2] = { zw, 0 }, zy[2] = { 0, zw };
+		double z = (double)i / 10, zw = z * bc_load_weight(sel), zx[2] = { zw, 0 }, zy[2] = { 0, zw };
 
 		if (zw > p->ax.d1 && zw > p->ay.d1)
 			break;
@@ -329,8 +330,8 @@ static int force_diagram(struct bc_cli *c, const struct diagram_args *a, struct 
 		double ze = z_end(ld, z_top);
 		struct bc_ideal_point ip;
 
-		for (n = 0; n < MAXPTS - 1 && 0.02 * (double)n < ze; n++) {
-			bc_ideal_at(v, ld, 0.02 * (double)n, &ip);
+		for (n = 0; n < MAXPTS - 1 && (double)n / 50 < ze; n++) {
+			bc_ideal_at(v, ld, (double)n / 50, &ip); /* z = 0.02 n, a decimal (SPEC 4.18) */
 			x[n] = ip.rear_force_n;
 			y[n] = ip.front_force_n;
 		}
@@ -425,7 +426,7 @@ static int adhesion_diagram(struct bc_cli *c, const struct diagram_args *a, stru
 	/* the corridor (SPEC 4.10) */
 	if (!a->n1) {
 		for (n = 0; n <= 51; n++) { /* z >= 0.10 + 0.85 (k - 0.20): k = 0.2 .. 0.8 */
-			x[n] = 0.1 + 0.01 * (double)n;
+			x[n] = (double)(10 + n) / 100;
 			y[n] = (x[n] - 0.10) / 0.85 + 0.20;
 		}
 		series(p, "polyline", "corridor", NULL, BC_NAN, BC_NAN, x, y, 52, NULL);
@@ -503,7 +504,7 @@ static int efficiency_diagram(struct bc_cli *c, const struct diagram_args *a, st
 		for (n = 0; n < 100; n++) {
 			struct bc_mu_point mp;
 
-			mu[n] = 0.01 * (double)(n + 1);
+			mu[n] = (double)(n + 1) / 100;
 			ev[n] = BC_NAN;
 			for (j = 0; j < v->naxles; j++)
 				ea[j][n] = BC_NAN;
