@@ -254,6 +254,27 @@ START_TEST(front_only_liftoff)
 }
 END_TEST
 
+/* SPEC 4.18's cap of the default pressure grid: the highest application
+ * pressure whose efficiency point exists, below the rear lift-off (z = a/h). */
+START_TEST(pressure_liftoff_cap)
+{
+	struct bc_load ld;
+	struct bc_vehicle v = share_car(&ld, 1635, 0.55, 1.52, 2.75, 1.0);
+	struct bc_pressure_point pt;
+	double p = bc_pressure_liftoff(&v, &ld, 1e9);
+
+	ck_assert(isfinite(p) && p > 0);
+	ck_assert_int_eq(bc_efficiency_at_pressure(&v, &ld, p, &pt), BC_OK);
+	ck_assert_int_ne(bc_efficiency_at_pressure(&v, &ld, p * (1 + 1e-9), &pt), BC_OK);
+	/* the point at the cap lies at the lift-off's z */
+	ck_assert_int_eq(bc_efficiency_at_pressure(&v, &ld, p, &pt), BC_OK);
+	ck_assert_double_eq_tol(pt.z, ld.a_m / ld.h_m, 1e-6);
+	/* a range that ends before the lift-off has no cap */
+	ck_assert(isinf(bc_pressure_liftoff(&v, &ld, 0.5 * p)));
+	ck_assert(isinf(bc_pressure_liftoff(&v, &ld, 0)));
+}
+END_TEST
+
 START_TEST(lockup_lines_meet_at_ideal)
 {
 	struct bc_lockup lk;
@@ -363,6 +384,7 @@ Suite *core_suite(void)
 	tcase_add_test(t, lock_pressure_knee_boundary);
 	tcase_add_test(t, front_cannot_lock);
 	tcase_add_test(t, front_only_liftoff);
+	tcase_add_test(t, pressure_liftoff_cap);
 	tcase_add_test(t, lockup_lines_meet_at_ideal);
 	tcase_add_test(t, ideal_liftoff);
 	tcase_add_test(t, disc_and_drum_gains);
