@@ -659,7 +659,7 @@ static const struct bc_onode *naming(const struct bc_onode *el)
 
 static void flat_emit(struct flat *F, const char *key, const struct bc_onode *n, int kind, const char *lead_arr)
 {
-	size_t i;
+	size_t i, n_key;
 
 	if (F->oom)
 		return;
@@ -688,12 +688,13 @@ static void flat_emit(struct flat *F, const char *key, const struct bc_onode *n,
 			F->cap = cap;
 		}
 		fc = &F->col[F->ncol];
-		fc->key = malloc(strlen(key) + 1);
+		n_key = strlen(key) + 1;
+		fc->key = malloc(n_key);
 		if (!fc->key) {
 			F->oom = true;
 			return;
 		}
-		strcpy(fc->key, key);
+		memcpy(fc->key, key, n_key);
 		fc->label = strchr(key, '.') || kind == FK_LEAD ? NULL : n->label;
 		fc->lead_arr = lead_arr;
 		fc->kind = (unsigned char)kind;
