@@ -32,6 +32,19 @@ double bc_load_cg_position(const struct bc_vehicle *v, const struct bc_load *ld)
 	return v->support_x_m[0] + ld->a_m;
 }
 
+/* fabs(x) > 0 (neither 0 nor NaN), in one comparison. */
+static inline bool nonzero(double x)
+{
+	return x > 0 || x < 0;
+}
+
+/* bc_load_weight where the hot paths read it: the same product, without a
+ * call that would spill every live register. */
+static inline double load_weight(const struct bc_load *ld)
+{
+	return ld->mass_kg * BC_G0;
+}
+
 /* Axle loads from the support loads and the supports' forces. */
 static inline void share_loads(const struct bc_vehicle *v, const double support_n[2], const double group_n[2],
 			       double *axle_n)
@@ -70,7 +83,7 @@ static inline __attribute__((always_inline)) enum bc_status axle_loads_n(const s
 	 * moment balance (SPEC 4.14) */
 	mc = g[0] * v->support_k_m[0] + g[1] * v->support_k_m[1];
 	t = ld->h_m / v->wheelbase_m * w * z;
-	if (fabs(mc) > 0)
+	if (nonzero(mc))
 		t += mc / v->wheelbase_m; /* (x + 0 is x: two lone axles skip it) */
 	sup[0] = ld->static_n[0] + t;
 	sup[1] = ld->static_n[1] - t;
@@ -81,11 +94,11 @@ static inline __attribute__((always_inline)) enum bc_status axle_loads_n(const s
 
 		axle_n[j] = a->share * sup[a->support] + a->transfer_c * g[a->support];
 	}
-	if (!(fabs(mc) > 0) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0))
+	if (!nonzero(mc) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0))
 		return BC_ELIFTOFF;
 #pragma GCC unroll 8
 	for (j = 0; j < naxles; j++)
-		if (fabs(v->axle[j].transfer_c) > 0 && !(axle_n[j] > 0))
+		if (nonzero(v->axle[j].transfer_c) && !(axle_n[j] > 0))
 			return BC_ELIFTOFF; /* an axle of a group lifts off */
 	return BC_OK;
 }
@@ -125,7 +138,7 @@ enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld,
 	/* at a speed (SPEC 4.17) every f_j is the utilisation u = X / (W + F_L)
 	 * with X = z W; at rest u = z and the support loads sum to W */
 	double w = bc_load_weight(ld), L = v->wheelbase_m, k1 = v->support_k_m[0], dk = v->support_k_m[1] - k1;
-	double nw = w + ld->lift_n, f = fabs(ld->lift_n) > 0 ? z * w / nw : z;
+	double nw = w + ld->lift_n, f = nonzero(ld->lift_n) ? z * w / nw : z;
 	double den = L + f * dk, t, sup[2], g[2];
 	int j;
 
@@ -166,7 +179,7 @@ enum bc_status bc_ideal_at(const struct bc_vehicle *v, const struct bc_load *ld,
 	out->front_force_n = f * sup[0];
 	out->rear_force_n = f * sup[1];
 	out->front_share = sup[0] / nw;
-	if (!(den > 0) || (!(fabs(k1) > 0) && !(fabs(dk) > 0) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0)))
+	if (!(den > 0) || (!nonzero(k1) && !nonzero(dk) ? ld->h_m > 0 && z >= ld->a_m / ld->h_m : !(sup[1] > 0)))
 		return BC_ELIFTOFF;
 	return BC_OK;
 }
@@ -211,7 +224,7 @@ double bc_critical_z(const struct bc_load *ld, double L, double phi)
 	double w = bc_load_weight(ld);
 
 	/* at a speed with downforce both lock where phi (W + F_L) = W_1s + X h / L */
-	if (fabs(ld->lift_n) > 0)
+	if (nonzero(ld->lift_n))
 		return (phi * (w + ld->lift_n) - ld->static_n[0]) * L / (ld->h_m * w);
 	return (phi * L - ld->b_m) / ld->h_m;
 }
@@ -272,13 +285,13 @@ enum bc_status bc_lockup_lines(const struct bc_vehicle *v, const struct bc_load 
 	out->rear_intercept_n = m2 * ld->static_n[1] / kr;
 	out->rear_slope = -(1 + m2 * (h + k2) / L) / kr;
 	/* (3-29): on lone axles both meet at the ideal point for z = mu */
-	if (!(fabs(k1) > 0) && !(fabs(k2) > 0)) {
+	if (!nonzero(k1) && !nonzero(k2)) {
 		double x = mu * (bc_load_weight(ld) + ld->lift_n); /* mu (W + F_L): X at the ideal point */
 
 		out->meet_front_n = mu * (ld->static_n[0] + x * h / L);
 		out->meet_rear_n = mu * (ld->static_n[1] - x * h / L);
 	} else {
-		bc_ideal_at(v, ld, fabs(ld->lift_n) > 0 ? mu * (bc_load_weight(ld) + ld->lift_n) / bc_load_weight(ld) : mu, &ip);
+		bc_ideal_at(v, ld, nonzero(ld->lift_n) ? mu * (bc_load_weight(ld) + ld->lift_n) / bc_load_weight(ld) : mu, &ip);
 		out->meet_front_n = ip.front_force_n;
 		out->meet_rear_n = ip.rear_force_n;
 	}
@@ -293,8 +306,8 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_pressu
 										       struct bc_pressure_point *out,
 										       int naxles, bool comb)
 {
-	double w = bc_load_weight(ld), sup[2], g[2] = { 0, 0 }, x = 0, fworst = 0;
-	int first[2] = { -1, -1 }, j;
+	double w = load_weight(ld), sup[2], g[2], g0 = 0, g1 = 0, x = 0, fworst = 0;
+	int first0 = -1, first1 = -1, j;
 	enum bc_status st;
 
 #pragma GCC unroll 8
@@ -304,17 +317,26 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_pressu
 
 		out->pressure_pa[j] = p;
 		out->force_n[j] = f;
-		g[s] += f;
+		/* each side's total and first axle, in registers */
+		if (s != 0) {
+			g1 += f;
+			if (first1 < 0)
+				first1 = j;
+		} else {
+			g0 += f;
+			if (first0 < 0)
+				first0 = j;
+		}
 		x += f;
-		if (first[s] < 0)
-			first[s] = j; /* the support's first axle */
 	}
-	out->pressure_front_pa = out->pressure_pa[first[0] < 0 ? 0 : first[0]];
-	out->pressure_rear_pa = out->pressure_pa[first[1] < 0 ? 0 : first[1]];
+	g[0] = g0;
+	g[1] = g1;
+	out->pressure_front_pa = out->pressure_pa[first0 < 0 ? 0 : first0];
+	out->pressure_rear_pa = out->pressure_pa[first1 < 0 ? 0 : first1];
 	out->force_front_n = g[0];
 	out->force_rear_n = g[1];
 	out->z = x / w;
-	out->utilisation = fabs(ld->lift_n) > 0 ? x / (w + ld->lift_n) : out->z;
+	out->utilisation = nonzero(ld->lift_n) ? x / (w + ld->lift_n) : out->z;
 	/* bc_axle_loads' z; a single vehicle's g is its supports' forces */
 	st = comb ? bc_axle_loads_at(v, ld, out->force_n, out->z, out->load_n, sup)
 		  : axle_loads_n(v, ld, out->z, w, g, out->load_n, sup, naxles);
@@ -355,19 +377,19 @@ enum bc_status bc_efficiency_at_pressure(const struct bc_vehicle *v, const struc
 
 /* ---- exact lock pressures along the piecewise-linear installed curve ---- */
 
-/* Insert x > 0 (finite) into the sorted breaks bp[0..n), once (a second
- * equal break would make a segment of zero length, which never holds a
- * root); returns the new n. The breaks are distinct, so an equal one can
- * only sit just below where x goes. */
+/* Insert x > 0 (finite) into the sorted breaks bp[0..n), bp[0] = 0, once
+ * (a second equal break would make a segment of zero length, which never
+ * holds a root); returns the new n. The breaks are distinct, so an equal one
+ * can only sit just below where x goes; bp[0] < x stops both searches. */
 static inline int add_break(double *bp, int n, double x)
 {
 	int i, j = n;
 
-	if (!(x > 0) || !isfinite(x))
+	if (!(x > 0 && x < BC_INF))
 		return n;
-	while (j > 0 && bp[j - 1] > x)
+	while (bp[j - 1] > x)
 		j--;
-	if (j > 0 && bp[j - 1] >= x)
+	if (bp[j - 1] >= x)
 		return n; /* bp[j - 1] is x */
 	for (i = n; i > j; i--)
 		bp[i] = bp[i - 1];
@@ -411,10 +433,10 @@ static inline double curve_forces(const struct bc_curve *c, double pa, double *f
 }
 
 /* An axle that is its support: share 1, no in-group transfer (c neither
- * above nor below 0: !(fabs(c) > 0)). */
+ * above nor below 0). */
 static inline bool axle_lone(const struct bc_axle *ax)
 {
-	return ax->share >= 1 && !(ax->transfer_c > 0) && !(ax->transfer_c < 0);
+	return ax->share >= 1 && !nonzero(ax->transfer_c);
 }
 
 /* bc_curve_init on naxles axles (a constant where inlined). The breaks:
@@ -469,7 +491,7 @@ static inline __attribute__((always_inline)) void curve_init_n(const struct bc_v
 	c->lone = lone;
 	/* the last ray is probed one step beyond the last break */
 	c->p[n] = c->p[n - 1] + (c->p[n - 1] > 1e6 ? c->p[n - 1] : 1e6); /* fmax: both finite */
-	c->transfer = fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0;
+	c->transfer = nonzero(v->support_k_m[0]) || nonzero(v->support_k_m[1]);
 	if (lone == (1u << naxles) - 1 && !c->transfer) {
 		/* the supports' forces are the axles': nothing needs them */
 		for (k = 0; k <= n; k++) /* each axle's force at the break, straight into its row */
@@ -477,8 +499,9 @@ static inline __attribute__((always_inline)) void curve_init_n(const struct bc_v
 		return;
 	}
 	for (k = 0; k <= n; k++) {
-		/* curve_forces_n, each support's total beside the whole */
-		double x = 0, g[2] = { 0, 0 };
+		/* curve_forces_n, each support's total beside the whole (in
+		 * registers: a branch, not an index) */
+		double x = 0, g0 = 0, g1 = 0;
 
 #pragma GCC unroll 8
 		for (j = 0; j < naxles; j++) {
@@ -486,11 +509,14 @@ static inline __attribute__((always_inline)) void curve_init_n(const struct bc_v
 
 			c->f[j][k] = f;
 			x += f;
-			g[v->axle[j].support] += f;
+			if (v->axle[j].support != 0)
+				g1 += f;
+			else
+				g0 += f;
 		}
 		c->x[k] = x;
-		c->g[0][k] = g[0];
-		c->g[1][k] = g[1];
+		c->g[0][k] = g0;
+		c->g[1][k] = g1;
 	}
 }
 
@@ -537,23 +563,28 @@ static inline enum bc_status pl_root(const struct bc_curve *cv, const double *y,
 
 /* What every lock on one load needs, computed once per load: each axle's
  * lock condition F_j = mu N_j with N_j its dynamic load (SPEC 4.14; on two
- * lone axles Gillespie 3-27, 3-28) as y - mu A at each break. */
+ * lone axles Gillespie 3-27, 3-28) as y - mu A at each break. A single lock
+ * or row reads N_j where it needs it (row_load); a combination's, a sweep's
+ * and the load sensitivity's rows are filled (rows). */
 struct curve_load {
 	const struct bc_curve *cv;
 	const struct bc_load *ld;
 	double inv_w, z_lift;
 	bool sens;        /* the friction falls with load (SPEC 4.17) */
 	bool lifted;      /* a load at a speed with downforce (SPEC 4.17) */
+	bool rows;        /* A is filled */
 	double w_over_n;  /* W / (W + F_L): the efficiency is X / (mu (W + F_L)); read only when lifted */
+	double hl;        /* h / L */
+	double t[BC_CURVE_MAX]; /* the support shifts, filled with in-group transfer */
 	double A[BC_MAX_AXLES][BC_CURVE_MAX];
 };
 
 /* The support loads move by t at each break: (h/L) X, plus M_c / L with
  * in-group transfer. */
-static inline void support_shifts(const struct bc_curve *cv, const struct bc_load *ld, double *t)
+static inline void support_shifts(const struct bc_curve *cv, double hl, double *t)
 {
 	const struct bc_vehicle *v = cv->v;
-	double hl = ld->h_m / v->wheelbase_m, k0 = v->support_k_m[0], k1 = v->support_k_m[1], L = v->wheelbase_m;
+	double k0 = v->support_k_m[0], k1 = v->support_k_m[1], L = v->wheelbase_m;
 	int k = 0, n = cv->n;
 
 	if (!cv->transfer) {
@@ -567,37 +598,99 @@ static inline void support_shifts(const struct bc_curve *cv, const struct bc_loa
 	while (++k <= n);
 }
 
-/* Axle j's dynamic load at every break, from the support shifts t: the A
- * of its lock condition. */
+/* Axle j's dynamic load at break k, the A of its lock condition: its
+ * support's static load w less (second support) or plus its shift there, d
+ * = sh src[k] (src the support shifts t with sh 1, or X with sh h/L), then
+ * share_j of it plus c_j g[k] (a lone axle: the support's alone). A row read
+ * where needed passes -h/L for the second support instead: (-hl) X is -(hl
+ * X) and w + -d is w - d exactly. */
+static inline __attribute__((always_inline)) double row_load(const double *src, double sh, double w, bool second,
+							      bool lone, double share, double c, const double *g,
+							      int k)
+{
+	double d = sh * src[k], ws = second ? w - d : w + d;
+
+	return lone ? ws : share * ws + c * g[k];
+}
+
+/* Axle j's lock row read where needed: its constants. */
+struct lock_src {
+	const double *src, *g;
+	double sh, w, share, c;
+};
+
+static inline __attribute__((always_inline)) void lock_row_k(const struct bc_curve *cv, const struct lock_src *r,
+							      bool second, bool lone, double *A)
+{
+	int k = 0, n = cv->n;
+
+	do /* n >= 1: p[0] = 0 and the probe */
+		A[k] = row_load(r->src, 1.0, r->w, second, lone, r->share, r->c, r->g, k);
+	while (++k <= n);
+}
+
+/* Axle j's dynamic load at every break from the support shifts t: its row
+ * of A. */
 static inline void lock_row(const struct bc_curve *cv, const struct bc_load *ld, const double *t, int j, double *A)
 {
 	/* the axle's constants read once: the stores to A may alias them */
 	const struct bc_axle *ax = &cv->v->axle[j];
-	const double *g = cv->g[ax->support];
-	double w = ld->static_n[ax->support], share = ax->share, c = ax->transfer_c;
-	bool second = ax->support != 0;
-	int k = 0, n = cv->n;
+	struct lock_src r = { t, cv->g[ax->support], 1.0, ld->static_n[ax->support], ax->share, ax->transfer_c };
 
-	/* n >= 1: p[0] = 0 and the probe */
-	if (cv->lone & 1u << j) {
-		if (second)
-			do
-				A[k] = w - t[k];
-			while (++k <= n);
+	if (cv->lone >> j & 1) {
+		if (ax->support != 0)
+			lock_row_k(cv, &r, true, true, A);
 		else
-			do
-				A[k] = w + t[k];
-			while (++k <= n);
-		return;
+			lock_row_k(cv, &r, false, true, A);
+	} else if (ax->support != 0) {
+		lock_row_k(cv, &r, true, false, A);
+	} else {
+		lock_row_k(cv, &r, false, false, A);
 	}
-	if (second)
-		do
-			A[k] = share * (w - t[k]) + c * g[k];
-		while (++k <= n);
-	else
-		do
-			A[k] = share * (w + t[k]) + c * g[k];
-		while (++k <= n);
+}
+
+/* pl_root on y - mu A with A axle j's row read where needed (row_load). */
+static inline __attribute__((always_inline)) enum bc_status pl_root_src(const struct bc_curve *cv, const double *y,
+									 const struct lock_src *r, bool lone, double mu,
+									 double *pa)
+{
+	int n = cv->n, k;
+	double ga = y[0] - mu * row_load(r->src, r->sh, r->w, false, lone, r->share, r->c, r->g, 0);
+
+	if (ga >= 0) {
+		*pa = 0.0;
+		return BC_OK;
+	}
+	for (k = 0; k < n; k++) {
+		double gb = y[k + 1] - mu * row_load(r->src, r->sh, r->w, false, lone, r->share, r->c, r->g, k + 1);
+
+		if (gb >= 0 || (k + 1 == n && gb > ga)) {
+			double p0 = cv->p[k], x = p0 + (cv->p[k + 1] - p0) * (-ga) / (gb - ga);
+
+			if (!isfinite(x))
+				return BC_ENOROOT;
+			*pa = x;
+			return BC_OK;
+		}
+		ga = gb;
+	}
+	return BC_ENOROOT;
+}
+
+/* pl_root on axle j's lock condition without in-group transfer, its row
+ * read where needed. */
+static inline __attribute__((always_inline)) enum bc_status pl_root_row(const struct bc_curve *cv,
+									 const struct bc_load *ld, double hl, int j,
+									 double mu, double *pa)
+{
+	const struct bc_axle *ax = &cv->v->axle[j];
+	struct lock_src r = { cv->x, cv->g[ax->support], ax->support != 0 ? -hl : hl, ld->static_n[ax->support],
+			      ax->share, ax->transfer_c };
+
+	/* the lone axle's loop without the group's terms */
+	if (cv->lone >> j & 1)
+		return pl_root_src(cv, cv->f[j], &r, true, mu, pa);
+	return pl_root_src(cv, cv->f[j], &r, false, mu, pa);
 }
 
 /* A combination's axle loads at the breaks from the coupling balance (SPEC
@@ -632,7 +725,7 @@ static void combination_load_init(struct curve_load *cl, const struct bc_curve *
 				p_lift = pl;
 		}
 	for (j = 0; j < cv->naxles; j++)
-		if (fabs(v->axle[j].transfer_c) > 0) {
+		if (nonzero(v->axle[j].transfer_c)) {
 			for (k = 0; k <= cv->n; k++)
 				y[k] = -cl->A[j][k];
 			if (pl_root(cv, y, zero, 1.0, &pl) == BC_OK && pl < p_lift)
@@ -641,28 +734,37 @@ static void combination_load_init(struct curve_load *cl, const struct bc_curve *
 	cl->z_lift = isfinite(p_lift) ? curve_forces(cv, p_lift, f) * cl->inv_w : BC_INF;
 }
 
+/* fill: the rows of A as well (a sweep reads them at every mu; the load
+ * sensitivity and a combination always have them). */
 static inline __attribute__((always_inline)) void curve_load_init_n(struct curve_load *cl, const struct bc_curve *cv,
-								      const struct bc_load *ld, int naxles)
+								      const struct bc_load *ld, int naxles, bool fill)
 {
 	const struct bc_vehicle *v = cv->v;
-	double w = bc_load_weight(ld), t[BC_CURVE_MAX];
+	double w = load_weight(ld);
 	int k, j;
 
 	cl->cv = cv;
 	cl->ld = ld;
 	cl->sens = bc_friction_by_load(&v->friction);
 	cl->inv_w = 1 / w;
-	cl->lifted = fabs(ld->lift_n) > 0;
+	cl->lifted = nonzero(ld->lift_n);
 	cl->w_over_n = cl->lifted ? w / (w + ld->lift_n) : 1.0;
 	cl->z_lift = ld->a_m / ld->h_m;
 	if (bc_is_combination(v)) {
+		cl->rows = true;
 		combination_load_init(cl, cv, ld);
 		return;
 	}
-	support_shifts(cv, ld, t);
+	cl->hl = ld->h_m / v->wheelbase_m;
+	/* with in-group transfer the lift-off needs the group axles' rows, and
+	 * each is read at several breaks: all are filled */
+	cl->rows = fill || cl->sens || cv->transfer;
+	if (!cl->rows)
+		return; /* row_load reads (h/L) X at the breaks */
+	support_shifts(cv, cl->hl, cl->t);
 #pragma GCC unroll 8
 	for (j = 0; j < naxles; j++)
-		lock_row(cv, ld, t, j, cl->A[j]);
+		lock_row(cv, ld, cl->t, j, cl->A[j]);
 	if (cv->transfer) {
 		/* the second support lifts off where its load reaches 0 along the
 		 * curve (z = a/h without in-group transfer) */
@@ -671,7 +773,7 @@ static inline __attribute__((always_inline)) void curve_load_init_n(struct curve
 
 		k = 0;
 		do /* n >= 1 */
-			W2[k] = t[k] - ld->static_n[1];
+			W2[k] = cl->t[k] - ld->static_n[1];
 		while (++k <= cv->n);
 		if (pl_root(cv, W2, zero, 1.0, &pl) == BC_OK)
 			p_lift = pl;
@@ -680,19 +782,30 @@ static inline __attribute__((always_inline)) void curve_load_init_n(struct curve
 		 * (but for the sign of a zero, which pl_root does not see) */
 #pragma GCC unroll 8
 		for (j = 0; j < naxles; j++)
-			if (fabs(v->axle[j].transfer_c) > 0 && pl_root(cv, zero, cl->A[j], 1.0, &pl) == BC_OK &&
+			if (nonzero(v->axle[j].transfer_c) && pl_root(cv, zero, cl->A[j], 1.0, &pl) == BC_OK &&
 			    pl < p_lift)
 				p_lift = pl;
 		cl->z_lift = isfinite(p_lift) ? curve_forces_n(cv, p_lift, f, naxles, 1) * cl->inv_w : BC_INF;
 	}
 }
 
-static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, const struct bc_load *ld)
+static void curve_load_init(struct curve_load *cl, const struct bc_curve *cv, const struct bc_load *ld, bool fill)
 {
 	if (cv->naxles == 2)
-		curve_load_init_n(cl, cv, ld, 2);
+		curve_load_init_n(cl, cv, ld, 2, fill);
 	else
-		curve_load_init_n(cl, cv, ld, cv->naxles);
+		curve_load_init_n(cl, cv, ld, cv->naxles, fill);
+}
+
+/* pl_root on axle j's lock condition: its filled row or row_load's. */
+static inline __attribute__((always_inline)) enum bc_status lock_root(const struct curve_load *cl, int j, double mu,
+								       double *pa)
+{
+	const struct bc_curve *cv = cl->cv;
+
+	if (cl->rows)
+		return pl_root(cv, cv->f[j], cl->A[j], mu, pa);
+	return pl_root_row(cv, cl->ld, cl->hl, j, mu, pa); /* no in-group transfer */
 }
 
 /* The smallest u in [0, umax] with c0 + c1 u + c2 u^2 >= 0, c0 < 0. */
@@ -704,7 +817,7 @@ static bool quad_first_root(double c0, double c1, double c2, double umax, double
 		*u = 0; /* rounding left the segment's start at the lock already */
 		return true;
 	}
-	if (!(fabs(c2) > 0)) {
+	if (!nonzero(c2)) {
 		if (!(c1 > 0))
 			return false;
 		r = -c0 / c1;
@@ -718,7 +831,7 @@ static bool quad_first_root(double c0, double c1, double c2, double umax, double
 		return false;
 	q = -0.5 * (c1 + (c1 >= 0 ? sqrt(disc) : -sqrt(disc)));
 	r1 = q / c2;
-	r2 = fabs(q) > 0 ? c0 / q : BC_INF;
+	r2 = nonzero(q) ? c0 / q : BC_INF;
 	if (r1 > r2) {
 		r = r1;
 		r1 = r2;
@@ -790,7 +903,7 @@ static inline enum bc_status curve_lock_f(const struct curve_load *cl, int axle,
 		if (st == BC_OK && falling)
 			*falling = load / cv->v->friction.tyres[axle] > bc_friction_peak_load(&cv->v->friction);
 	} else {
-		st = pl_root(cv, cv->f[axle], cl->A[axle], mu, pa);
+		st = lock_root(cl, axle, mu, pa);
 	}
 	if (st != BC_OK)
 		return st;
@@ -818,7 +931,7 @@ static inline __attribute__((always_inline)) enum bc_status curve_lock_n(const s
 
 	if (!(mu >= 0) || axle < 0 || axle >= naxles)
 		return BC_EINVAL;
-	st = pl_root(cv, cv->f[axle], cl->A[axle], mu, pa);
+	st = lock_root(cl, axle, mu, pa);
 	if (st != BC_OK)
 		return st;
 	*x = curve_forces_n(cv, *pa, f, naxles, 1);
@@ -832,7 +945,7 @@ static inline __attribute__((always_inline)) enum bc_status curve_lock_pressure(
 										  double mu, double *pa)
 {
 	/* curve_lock on the one axle's row; its force at the root alone */
-	double A[BC_CURVE_MAX], t[BC_CURVE_MAX];
+	double t[BC_CURVE_MAX], A[BC_CURVE_MAX], hl;
 	enum bc_status st;
 
 	if (!(mu >= 0) || axle < 0 || axle >= cv->naxles)
@@ -841,12 +954,17 @@ static inline __attribute__((always_inline)) enum bc_status curve_lock_pressure(
 		struct curve_load cl;
 		double x;
 
-		curve_load_init(&cl, cv, ld);
+		curve_load_init(&cl, cv, ld, false);
 		return curve_lock(&cl, axle, mu, pa, &x);
 	}
-	support_shifts(cv, ld, t);
-	lock_row(cv, ld, t, axle, A);
-	st = pl_root(cv, cv->f[axle], A, mu, pa);
+	hl = ld->h_m / cv->v->wheelbase_m;
+	if (cv->transfer) {
+		support_shifts(cv, hl, t);
+		lock_row(cv, ld, t, axle, A);
+		st = pl_root(cv, cv->f[axle], A, mu, pa);
+	} else {
+		st = pl_root_row(cv, ld, hl, axle, mu, pa);
+	}
 	if (st != BC_OK)
 		return st;
 	if (mu > 0 && !(curve_axle_force(cv, axle, *pa) > 0))
@@ -861,15 +979,24 @@ enum bc_status bc_curve_lock_pressure(const struct bc_curve *cv, const struct bc
 }
 
 /* The single-call forms build the curve inline, the two-axle one unrolled. */
+static __attribute__((noinline)) enum bc_status lock_pressure_any(const struct bc_vehicle *v,
+								  const struct bc_load *ld, int axle, double mu,
+								  double *pa)
+{
+	struct bc_curve cv;
+
+	curve_init_n(v, &cv, v->naxles);
+	return curve_lock_pressure(&cv, ld, axle, mu, pa);
+}
+
 enum bc_status bc_lock_pressure(const struct bc_vehicle *v, const struct bc_load *ld,
 				int axle, double mu, double *pa)
 {
 	struct bc_curve cv;
 
-	if (v->naxles == 2)
-		curve_init_n(v, &cv, 2);
-	else
-		curve_init_n(v, &cv, v->naxles);
+	if (v->naxles != 2)
+		return lock_pressure_any(v, ld, axle, mu, pa); /* out of line: see efficiency_at_mu_any */
+	curve_init_n(v, &cv, 2);
 	return curve_lock_pressure(&cv, ld, axle, mu, pa);
 }
 
@@ -949,9 +1076,11 @@ static enum bc_status efficiency_at_sens(const struct curve_load *cl, double mu,
 static inline __attribute__((always_inline)) enum bc_status efficiency_at_n(const struct curve_load *cl, double mu,
 									      struct bc_mu_point *out, int naxles)
 {
-	double z_lift = cl->z_lift;
-	bool beyond_liftoff = false;
-	double zlim = 0;
+	/* the load's constants read once (out could alias them, as far as the
+	 * compiler knows) */
+	double z_lift = cl->z_lift, inv_w = cl->inv_w, w_over_n = cl->w_over_n;
+	bool lifted = cl->lifted, beyond_liftoff = false;
+	double zlim = 0, elim = 0;
 	int i, lim = -1;
 
 	out->mu = mu;
@@ -959,13 +1088,13 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_n(cons
 	out->falling_load = out->first_falling = false;
 #pragma GCC unroll 8
 	for (i = 0; i < naxles; i++) {
-		double pa, x, z;
+		double pa, x, z, e;
 
 		out->lock_pressure_pa[i] = BC_NAN;
 		out->efficiency_axle[i] = BC_NAN;
 		if (curve_lock_n(cl, i, mu, &pa, &x, naxles) != BC_OK)
 			continue;
-		z = x * cl->inv_w;
+		z = x * inv_w;
 		if (z >= z_lift) {
 			/* the lock would come only after the rear has lifted off:
 			 * it does not happen (only the front can get there) */
@@ -974,11 +1103,13 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_n(cons
 		}
 		out->lock_pressure_pa[i] = pa;
 		/* X at the lock over X at the ideal point, mu (W + F_L) */
-		out->efficiency_axle[i] = cl->lifted ? z * cl->w_over_n / mu : z / mu;
+		e = lifted ? z * w_over_n / mu : z / mu;
+		out->efficiency_axle[i] = e;
 		/* the first to lock; on a tie the one ahead */
-		if (lim < 0 || out->efficiency_axle[i] < out->efficiency_axle[lim]) {
+		if (lim < 0 || e < elim) {
 			lim = i;
 			zlim = z;
+			elim = e;
 		}
 	}
 	if (lim < 0) {
@@ -1000,8 +1131,8 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_n(cons
 		return BC_ENOROOT;
 	}
 	out->limiting = lim;
-	out->efficiency = out->efficiency_axle[lim];
-	out->z_max = cl->lifted ? zlim : out->efficiency * mu;
+	out->efficiency = elim;
+	out->z_max = lifted ? zlim : elim * mu;
 	return BC_OK;
 }
 
@@ -1044,7 +1175,7 @@ enum bc_status bc_curve_efficiency_at_mu(const struct bc_curve *cv, const struct
 {
 	struct curve_load cl;
 
-	curve_load_init(&cl, cv, ld);
+	curve_load_init(&cl, cv, ld, false);
 	return efficiency_at(&cl, mu, out);
 }
 
@@ -1058,10 +1189,19 @@ static inline __attribute__((always_inline)) enum bc_status efficiency_at_mu_n(c
 	struct curve_load cl;
 
 	curve_init_n(v, &cv, naxles);
-	curve_load_init_n(&cl, &cv, ld, naxles);
+	curve_load_init_n(&cl, &cv, ld, naxles, false);
 	if (cl.sens)
 		return efficiency_at_sens(&cl, mu, out);
 	return efficiency_at_n(&cl, mu, out, naxles);
+}
+
+/* Any number of axles: out of line, so that the two-axle instance's code
+ * stays together. */
+static __attribute__((noinline)) enum bc_status efficiency_at_mu_any(const struct bc_vehicle *v,
+								     const struct bc_load *ld, double mu,
+								     struct bc_mu_point *out)
+{
+	return efficiency_at_mu_n(v, ld, mu, out, v->naxles);
 }
 
 enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
@@ -1069,7 +1209,7 @@ enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_l
 {
 	if (v->naxles == 2)
 		return efficiency_at_mu_n(v, ld, mu, out, 2);
-	return efficiency_at_mu_n(v, ld, mu, out, v->naxles);
+	return efficiency_at_mu_any(v, ld, mu, out);
 }
 
 void bc_curve_efficiency_sweep(const struct bc_curve *cv, const struct bc_load *ld, const double *mu, size_t n,
@@ -1078,7 +1218,7 @@ void bc_curve_efficiency_sweep(const struct bc_curve *cv, const struct bc_load *
 	struct curve_load cl;
 	size_t i;
 
-	curve_load_init(&cl, cv, ld);
+	curve_load_init(&cl, cv, ld, true);
 	for (i = 0; i < n; i++)
 		st[i] = efficiency_at(&cl, mu[i], &out[i]);
 }
@@ -1091,7 +1231,7 @@ void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, co
 	size_t j;
 	int i;
 
-	curve_load_init(&cl, cv, ld);
+	curve_load_init(&cl, cv, ld, true);
 	if (cl.sens) {
 		/* the load sensitivity's efficiency needs each point's ideal X */
 		for (j = 0; j < n; j++) {
@@ -1198,7 +1338,7 @@ enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *
 	*falling = false;
 	if (!bc_friction_by_load(&v->friction))
 		return bc_ideal_at(v, ld, mu * (w + ld->lift_n) / w, out);
-	if (bc_is_combination(v) || fabs(v->support_k_m[0]) > 0 || fabs(v->support_k_m[1]) > 0)
+	if (bc_is_combination(v) || nonzero(v->support_k_m[0]) || nonzero(v->support_k_m[1]))
 		return BC_EINVAL;
 	/* N_j = p_j + g_j X: share_j (W_s +- (h/L) X); sum_j mu (a N_j + b_j
 	 * N_j^2) = X is c2 X^2 + c1 X + c0 = 0 */
@@ -1218,7 +1358,7 @@ enum bc_status bc_ideal_on_mu(const struct bc_vehicle *v, const struct bc_load *
 	if (!(disc >= 0) || !(c0 > 0))
 		return BC_ENOROOT;
 	q = -0.5 * (c1 - sqrt(disc)); /* c1 < 0 for a physical point */
-	x = fabs(q) > 0 ? c0 / q : BC_NAN;
+	x = nonzero(q) ? c0 / q : BC_NAN;
 	if (!(x > 0) || !isfinite(x))
 		return BC_ENOROOT;
 	out->z = x / w;
