@@ -985,7 +985,23 @@ static __attribute__((noinline)) enum bc_status lock_pressure_any(const struct b
 {
 	struct bc_curve cv;
 
-	curve_init_n(v, &cv, v->naxles);
+	/* as efficiency_at_mu_any */
+	switch (v->naxles) {
+	case 3:
+		curve_init_n(v, &cv, 3);
+		break;
+	case 4:
+		curve_init_n(v, &cv, 4);
+		break;
+	case 5:
+		curve_init_n(v, &cv, 5);
+		break;
+	case 6:
+		curve_init_n(v, &cv, 6);
+		break;
+	default:
+		curve_init_n(v, &cv, v->naxles);
+	}
 	return curve_lock_pressure(&cv, ld, axle, mu, pa);
 }
 
@@ -1201,7 +1217,19 @@ static __attribute__((noinline)) enum bc_status efficiency_at_mu_any(const struc
 								     const struct bc_load *ld, double mu,
 								     struct bc_mu_point *out)
 {
-	return efficiency_at_mu_n(v, ld, mu, out, v->naxles);
+	/* each count its own instance: the loops fully unrolled */
+	switch (v->naxles) {
+	case 3:
+		return efficiency_at_mu_n(v, ld, mu, out, 3);
+	case 4:
+		return efficiency_at_mu_n(v, ld, mu, out, 4);
+	case 5:
+		return efficiency_at_mu_n(v, ld, mu, out, 5);
+	case 6:
+		return efficiency_at_mu_n(v, ld, mu, out, 6);
+	default:
+		return efficiency_at_mu_n(v, ld, mu, out, v->naxles);
+	}
 }
 
 enum bc_status bc_efficiency_at_mu(const struct bc_vehicle *v, const struct bc_load *ld,
