@@ -148,6 +148,25 @@ void bc_fmt_double(char *buf, size_t len, double x)
 		fmt_double_slow(buf, len, x, 15); /* 0, subnormals */
 		return;
 	}
+	if (fabs(x) < 1e15 && !(nearbyint(x) - x < 0) && !(nearbyint(x) - x > 0)) {
+		/* a whole number below 10^15 (a grid's pascals, a count): its
+		 * digits are exact, and %g would print them all (p >= 15) */
+		long long k = (long long)x;
+		char r[24];
+		int n = 0, o = 0;
+		unsigned long long u = k < 0 ? 0ULL - (unsigned long long)k : (unsigned long long)k;
+
+		do
+			r[n++] = (char)('0' + (int)(u % 10));
+		while ((u /= 10) != 0);
+		if (k < 0 && len > 1)
+			buf[o++] = '-';
+		while (n > 0 && (size_t)o + 1 < len)
+			buf[o++] = r[--n];
+		if (len)
+			buf[o] = '\0';
+		return;
+	}
 	snprintf(t, sizeof t, "%.16e", x);
 	neg = t[0] == '-';
 	i = neg ? 1 : 0;
@@ -416,6 +435,21 @@ static const struct bc_onode *json_shown(const struct bc_onode *c)
 	return c;
 }
 
+/* A newline and ind spaces (no printf per member: a 100,000-row JSON has
+ * millions). */
+static void indent(FILE *f, int ind)
+{
+	static const char sp[] = "                                                                ";
+
+	fputc('\n', f);
+	while (ind > 0) {
+		int k = ind < (int)sizeof sp - 1 ? ind : (int)sizeof sp - 1;
+
+		fwrite(sp, 1, (size_t)k, f);
+		ind -= k;
+	}
+}
+
 static void json_node(FILE *f, const struct bc_onode *n, int ind)
 {
 	const struct bc_onode *c;
@@ -428,7 +462,7 @@ static void json_node(FILE *f, const struct bc_onode *n, int ind)
 	case BC_O_ARR:
 		fputc(n->t == BC_O_OBJ ? '{' : '[', f);
 		for (c = json_shown(n->child); c; c = json_shown(c->next)) {
-			fprintf(f, "\n%*s", ind + 2, "");
+			indent(f, ind + 2);
 			if (n->t == BC_O_OBJ) {
 				json_str(f, c->key);
 				fputs(": ", f);
@@ -438,7 +472,7 @@ static void json_node(FILE *f, const struct bc_onode *n, int ind)
 				fputc(',', f);
 		}
 		if (json_shown(n->child))
-			fprintf(f, "\n%*s", ind, "");
+			indent(f, ind);
 		fputc(n->t == BC_O_OBJ ? '}' : ']', f);
 		break;
 	}
