@@ -41,8 +41,12 @@ static void thermal(const struct bc_vehicle *v)
 			continue;
 		rest = th->mass_kg * th->specific_heat * (r.x[BC_TH_T(r.n, j)] - o.initial_k[j]) + r.x[BC_TH_C(r.n, j)] +
 		       r.x[BC_TH_R(r.n, j)];
+		/* the balance holds to rounding; the absolute temperature's
+		 * rounding, ulp(T) m c a step, dominates a brake whose heat is
+		 * tiny against its heat capacity (1e-10 m c T covers 10^6 steps) */
 		if (!(isfinite(r.x[BC_TH_T(r.n, j)]) && r.x[BC_TH_T(r.n, j)] > 0) ||
-		    !(fabs(q - rest) <= 1e-6 * fmax(fabs(q), 1) + 1e-9 * fabs(rest)))
+		    !(fabs(q - rest) <= 1e-6 * fmax(fabs(q), 1) + 1e-9 * fabs(rest) +
+					     1e-10 * th->mass_kg * th->specific_heat * r.x[BC_TH_T(r.n, j)]))
 			abort();
 	}
 	if (!(fabs(eb + r.x[BC_TH_E_ROLL] + r.x[BC_TH_E_DRAG] + r.x[BC_TH_E_DRIVE] - ek - r.x[BC_TH_E_POT]) <= 1e-6 * ek))
