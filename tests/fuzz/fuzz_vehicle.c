@@ -154,11 +154,19 @@ static void limits(const struct bc_vehicle *v, const struct bc_load *ld)
 
 			if (bc_axle_loads(v, ld, ap.force_n, n, NULL) != BC_OK)
 				continue;
+			double fpp = 0;
+
+			/* the lock pressure is exact to rounding; the forces carry that
+			 * rounding times their n G / r (a 4e13 N*m/MPa gain makes it
+			 * 1e-3 N), and every axle's load carries the total's through
+			 * the load transfer (one axle of 4e19 in*lbf/psi at its
+			 * push-out left its bogie partner 3 % over its line, the
+			 * pressure unable to resolve the steep one's force; found by
+			 * this target) */
+			for (i = 0; i < v->naxles; i++)
+				fpp += bc_axle_force_per_pa(&v->axle[i]);
 			for (i = 0; i < v->naxles; i++) {
-				/* the lock pressure is exact to rounding; its force carries
-				 * that rounding times the axle's n G / r (a 4e13 N*m/MPa
-				 * gain makes it 1e-3 N, found by this target) */
-				double tol = 1e-6 + 1e-13 * bc_axle_force_per_pa(&v->axle[i]) * ap.pa;
+				double tol = 1e-6 + 1e-13 * fpp * ap.pa;
 				/* the lock line: mu N, or mu f_N N with a load sensitivity */
 				double lim = mu * n[i];
 
