@@ -342,6 +342,11 @@ static double shift_decimal(const char *s, size_t n, int k)
 	mn = e ? (size_t)(e - s) : n;
 	if (e)
 		ex = strtol(e + 1, NULL, 10);
+	/* a zero's exponent may be any length (0e4666...6): clamp before the shift */
+	if (ex > 100000)
+		ex = 100000;
+	if (ex < -100000)
+		ex = -100000;
 	if (mn > 120)
 		mn = 120;
 	snprintf(buf, sizeof buf, "%.*se%ld", (int)mn, s, ex + k);
@@ -414,8 +419,14 @@ static double dec_round(int64_t m, int k)
 
 double bc_qdec_value(const struct bc_qdec *d, int64_t i, bool si)
 {
-	int64_t mi = d->m * i;
+	int64_t mi;
 
+	if (__builtin_mul_overflow(d->m, i, &mi)) {
+		/* beyond 64 bits (a step of 17 digits times 10^5 rows): in binary */
+		double x = (double)d->m * (double)i * pow(10, d->e);
+
+		return si ? x * d->factor : x;
+	}
 	if (si && d->p10 != BC_QDEC_NOT_P10)
 		return dec_round(mi, d->e + d->p10);
 	return si ? dec_round(mi, d->e) * d->factor : dec_round(mi, d->e);

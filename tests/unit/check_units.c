@@ -219,6 +219,12 @@ START_TEST(decimal_shift)
 	ck_assert(same(bc_qdec_value(&d, 5, false), 500.0));
 	ck_assert_int_eq(bc_quantity_parse_dec("12.50km/h", BC_DIM_SPEED, 0, &x, &d, why, sizeof why), 0);
 	ck_assert(d.m == 125 && d.e == -1);
+	/* a zero's exponent may be any length; a 17-digit step times 10^5 rows
+	 * leaves 64 bits (found by fuzz_units and by hand) */
+	ck_assert_int_eq(bc_quantity_parse("0e46666666666666666666666666t", BC_DIM_MASS, 0, &x, why, sizeof why), 0);
+	ck_assert(same(x, 0.0));
+	ck_assert_int_eq(bc_quantity_parse_dec("1.2345678901234567kPa", BC_DIM_PRESSURE, 0, &x, &d, why, sizeof why), 0);
+	ck_assert(isfinite(bc_qdec_value(&d, 100000, true)) && bc_qdec_value(&d, 100000, true) > 1.2e8);
 	ck_assert_int_eq(bc_quantity_pow10(1e6), 6);
 	ck_assert_int_eq(bc_quantity_pow10(1 / (1e-3 * 1e-3)), 6);
 	ck_assert_int_eq(bc_quantity_pow10(3.6), BC_QDEC_NOT_P10);
