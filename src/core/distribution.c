@@ -1251,13 +1251,62 @@ void bc_curve_efficiency_sweep(const struct bc_curve *cv, const struct bc_load *
 		st[i] = efficiency_at(&cl, mu[i], &out[i]);
 }
 
+/* The sweep's points at constant friction on naxles axles (a constant where
+ * inlined: the Monte Carlo's hot loop, every lock inlined). */
+static inline __attribute__((always_inline)) void zmax_sweep_n(const struct curve_load *cl, const double *mu, size_t n,
+								double *efficiency, double *z_max, double *rear_first,
+								int naxles)
+{
+	const struct bc_vehicle *v = cl->cv->v;
+	size_t j;
+	int i;
+
+	for (j = 0; j < n; j++) {
+		double zl = 0, m = mu[j];
+		bool beyond = false;
+		int lim = -1;
+
+#pragma GCC unroll 8
+		for (i = 0; i < naxles; i++) {
+			double pa, x, z;
+
+			if (curve_lock_n(cl, i, m, &pa, &x, naxles) != BC_OK)
+				continue;
+			z = x * cl->inv_w;
+			if (z >= cl->z_lift) {
+				beyond = true;
+				continue;
+			}
+			/* bc_mu_point's rule without the divisions: z/mu is
+			 * monotone in z, so z_i < z_lim decides e_i < e_lim unless
+			 * the two round to one value */
+			if (lim < 0 || (z < zl && (zl - z > 1e-14 * zl || z / m < zl / m))) {
+				lim = i;
+				zl = z;
+			}
+		}
+		if (lim < 0) {
+			efficiency[j] = beyond ? cl->z_lift / m : BC_NAN;
+			z_max[j] = efficiency[j] * m;
+			if (cl->lifted) {
+				efficiency[j] *= cl->w_over_n;
+				z_max[j] = beyond ? cl->z_lift : BC_NAN;
+			}
+			rear_first[j] = 0;
+			continue;
+		}
+		efficiency[j] = cl->lifted ? zl * cl->w_over_n / m : zl / m;
+		z_max[j] = cl->lifted ? zl : efficiency[j] * m;
+		rear_first[j] = bc_axle_side(v, lim) == 1 ? 1 : 0;
+	}
+}
+
 void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, const double *mu, size_t n,
 			 double *efficiency, double *z_max, double *rear_first)
 {
 	const struct bc_vehicle *v = cv->v;
 	struct curve_load cl;
 	size_t j;
-	int i;
 
 	curve_load_init(&cl, cv, ld, true);
 	if (cl.sens) {
@@ -1272,43 +1321,10 @@ void bc_curve_zmax_sweep(const struct bc_curve *cv, const struct bc_load *ld, co
 		}
 		return;
 	}
-	for (j = 0; j < n; j++) {
-		double zl = 0, m = mu[j];
-		bool beyond = false;
-		int lim = -1;
-
-		for (i = 0; i < cv->naxles; i++) {
-			double pa, x, z;
-
-			if (curve_lock(&cl, i, m, &pa, &x) != BC_OK)
-				continue;
-			z = x * cl.inv_w;
-			if (z >= cl.z_lift) {
-				beyond = true;
-				continue;
-			}
-			/* bc_mu_point's rule without the divisions: z/mu is
-			 * monotone in z, so z_i < z_lim decides e_i < e_lim unless
-			 * the two round to one value */
-			if (lim < 0 || (z < zl && (zl - z > 1e-14 * zl || z / m < zl / m))) {
-				lim = i;
-				zl = z;
-			}
-		}
-		if (lim < 0) {
-			efficiency[j] = beyond ? cl.z_lift / m : BC_NAN;
-			z_max[j] = efficiency[j] * m;
-			if (cl.lifted) {
-				efficiency[j] *= cl.w_over_n;
-				z_max[j] = beyond ? cl.z_lift : BC_NAN;
-			}
-			rear_first[j] = 0;
-			continue;
-		}
-		efficiency[j] = cl.lifted ? zl * cl.w_over_n / m : zl / m;
-		z_max[j] = cl.lifted ? zl : efficiency[j] * m;
-		rear_first[j] = bc_axle_side(v, lim) == 1 ? 1 : 0;
-	}
+	if (cv->naxles == 2)
+		zmax_sweep_n(&cl, mu, n, efficiency, z_max, rear_first, 2);
+	else
+		zmax_sweep_n(&cl, mu, n, efficiency, z_max, rear_first, cv->naxles);
 }
 
 double bc_fixed_share_eff_front(const struct bc_load *ld, double L, double phi, double mu)
