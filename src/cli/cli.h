@@ -171,8 +171,6 @@ long bc_cli_steps(struct bc_cli *c, double step, double max, const char *what);
 /* The i-th value of a sweep of that step: i times the decimal it prints as
  * (SPEC 4.18). */
 double bc_cli_step_value(long i, double step);
-/* The decimal a double prints as (shortest round trip), SI factor 1. */
-void bc_cli_dec_of(double x, struct bc_qdec *dec);
 /* A quantity option with its decimal as written (a grid's step). */
 int bc_cli_qty_dec(struct bc_cli *c, const char *opt, const char *arg, struct bc_dim dim, unsigned flags,
 		   double *out, struct bc_qdec *dec);

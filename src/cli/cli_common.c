@@ -431,7 +431,8 @@ int bc_cli_wet_road(struct bc_cli *c, const char *cmd)
 	return 0;
 }
 
-void bc_cli_dec_of(double x, struct bc_qdec *dec)
+/* The decimal a double prints as (shortest round trip), SI factor 1. */
+static void dec_of(double x, struct bc_qdec *dec)
 {
 	char b[48], why[64];
 	double y;
@@ -462,7 +463,7 @@ int bc_cli_qty_dec(struct bc_cli *c, const char *opt, const char *arg, struct bc
 		return -1;
 	}
 	if (!dec->exact) /* more than 18 digits: the double it reads as */
-		bc_cli_dec_of(*out, dec);
+		dec_of(*out, dec);
 	return 0;
 }
 
